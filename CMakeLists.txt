@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.22)
+project(swarm_harness VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWARM_WITH_FASTDDS "Build the Fast DDS backend" ON)
+option(SWARM_WITH_CYCLONEDDS "Build the Cyclone DDS backend" ON)
+option(SWARM_BUILD_TESTS "Build the tests" ON)
+option(SWARM_BUILD_BENCH "Build the benchmarks" ON)
+option(SWARM_SANITIZE "Build the sanitizer test targets (ASan+UBSan)" ON)
+
+# Warnings as errors for project code only (generated code gets its own flags).
+set(SWARM_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-missing-field-initializers)
+
+# Every project header is included from the repository root:
+#   #include "robot_agent/controller/controller.h"
+include_directories(${PROJECT_SOURCE_DIR})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+include(cmake/OpenCVParts.cmake)  # Debian's per-module OpenCV packages ship no CMake config
+
+if(SWARM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# swarm_add_test(NAME SOURCES... LIBS ...): one gtest binary, each test a ctest entry.
+function(swarm_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT SWARM_BUILD_TESTS)
+    return()
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+add_subdirectory(idl)
+add_subdirectory(swarm_dds)
+add_subdirectory(robot_agent)
+add_subdirectory(sim_agents)
+add_subdirectory(ground_station)
+add_subdirectory(vicon_bridge)
+add_subdirectory(experiments)
+if(SWARM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

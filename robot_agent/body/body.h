@@ -1,0 +1,30 @@
+// A robot body: what the controller's sensor frames come from and its wheel
+// commands go to. Implementations: `replay` (recorded sensor script, tests),
+// `sim` (a simulated body in sim_agents' world, over DDS), `epuck-spi` (the
+// e-puck Linux extension board). The robot_agent loop calls Exchange() once
+// per 10 ms tick.
+#pragma once
+
+#include <string>
+
+#include "robot_agent/controller/controller.h"
+
+namespace swarm::body {
+
+class Body {
+ public:
+  virtual ~Body() = default;
+  // Sends this tick's command and returns the sensor frame for the next
+  // controller step. Throws std::runtime_error on a body failure (the agent
+  // then stops the motors and reports FAULT).
+  virtual controller::SensorFrame Exchange(const controller::WheelCommand& command) = 0;
+  // Stop the motors now. Must not throw; called on STOP, faults and signals.
+  virtual void Stop() noexcept = 0;
+  virtual std::string name() const = 0;
+  // True if Exchange() blocks until the body's own next tick (a simulated body
+  // whose world runs at a speed factor): the agent loop then does not sleep
+  // and takes its time from the body (tick count x 10 ms).
+  virtual bool paces_loop() const { return false; }
+};
+
+}  // namespace swarm::body

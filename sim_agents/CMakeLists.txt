@@ -1,0 +1,1 @@
+# sim_agents: see README.md

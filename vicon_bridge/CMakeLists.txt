@@ -1,0 +1,1 @@
+# vicon_bridge: see README.md
