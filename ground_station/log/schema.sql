@@ -1,0 +1,215 @@
+-- swarm harness trial log: one SQLite file per trial (WAL mode).
+--
+-- Schema version 1 (PRAGMA user_version = 1). The recorder (swarm_log,
+-- ground_station/log/) creates exactly this; readers (report, dashboard, a
+-- user's sqlite3 or pandas) may rely on every table and column below. Later
+-- versions only ADD tables and columns; a reader checks user_version >= 1.
+--
+-- Conventions
+--   * Units are in column names: _m metres, _rad radians, _s seconds, _ns
+--     integer nanoseconds. Frames: robot poses (telemetry, events) are in the
+--     robot's own dead-reckoned "odom" frame (origin and zero heading where it
+--     stood at START); mocap poses are in the mocap (arena) frame.
+--   * t_ns is the SOURCE's time: robot clock since START for telemetry/events/
+--     status (the sim clock in a simulated trial, so it runs at the speed
+--     factor), the mocap clock for mocap. No shared clock is assumed.
+--   * recv_ns is the RECORDER's time: CLOCK_REALTIME, ns since the Unix epoch,
+--     taken when the sample reached the ground station.
+--   * src_ns is the DDS source timestamp (the writer host's wall clock, ns since
+--     the epoch) where the middleware gives one, else 0.
+--   * Enumerations are stored as TEXT, the IDL enumerator without its prefix:
+--     fsm_state 'MOVING', events.kind 'POINT_STORED', obstacle_kind 'ROBOT'.
+--   * Every table has an INTEGER PRIMARY KEY `id` (the rowid) that only grows,
+--     so a live reader can poll "WHERE id > last_id".
+--   * Rows become visible in batched transactions committed at most 100 ms
+--     after the sample arrived. A killed recorder loses at most the last
+--     uncommitted batch; everything committed stays readable.
+
+-- One row: the trial this log belongs to.
+CREATE TABLE IF NOT EXISTS trial (
+  id            INTEGER PRIMARY KEY,
+  trial_id      TEXT NOT NULL UNIQUE,  -- e.g. 'demo-20261213-112900'
+  spec_path     TEXT,                  -- path of the YAML spec as given, '' when recorded without a spec
+  spec_text     TEXT,                  -- full YAML text of the spec
+  params_json   TEXT,                  -- controller parameters sent with START, SI units (see trial_params)
+  seed          INTEGER,               -- trial seed sent with START
+  dds_vendor    TEXT,                  -- ground station's vendor: 'fastdds' | 'cyclonedds'
+  domain_id     INTEGER,
+  sim_speed     REAL,                  -- sim speed factor (0 = as fast as possible), NULL if no sim
+  duration_s    REAL,                  -- planned maximum duration, 0 = none
+  stop_coverage REAL,                  -- stop when coverage >= this, NULL = none
+  arena_json    TEXT,                  -- {"outer":[[x,y],...],"holes":[[[x,y],...]]} mocap frame, metres
+  x_min_m REAL, y_min_m REAL, x_max_m REAL, y_max_m REAL,  -- arena bounding box, mocap frame
+  created_ns    INTEGER NOT NULL,      -- recorder clock when the log was created
+  start_ns      INTEGER,               -- recorder clock when START was sent (or first seen), NULL before
+  stop_ns       INTEGER,               -- recorder clock when the trial ended, NULL while running / after a crash
+  stop_reason   TEXT                   -- 'duration' | 'coverage' | 'interrupted' | 'agent_lost' | 'error' | 'external'
+);
+
+-- Controller parameters of the trial, one row per field of
+-- swarm::msg::ControllerParams (SI units, names as in the IDL).
+CREATE TABLE IF NOT EXISTS trial_params (
+  id    INTEGER PRIMARY KEY,
+  name  TEXT NOT NULL UNIQUE,          -- e.g. 'impact_range_m'
+  value TEXT NOT NULL                  -- number as text, or enumerator name ('TURN_BACK')
+);
+
+-- One row per robot slot / agent seen (updated in place as the agent changes).
+CREATE TABLE IF NOT EXISTS agents (
+  id            INTEGER PRIMARY KEY,
+  robot_id      TEXT NOT NULL UNIQUE,
+  kind          TEXT,                  -- 'REAL' | 'SIM' as the agent reports it, NULL if never seen
+  dds_vendor    TEXT,                  -- the agent's vendor
+  mocap_subject TEXT,                  -- mocap subject carrying this robot's markers
+  slot          TEXT,                  -- spec slot: 'real' | 'sim' | 'auto', NULL if not in the spec
+  host          TEXT,
+  state         TEXT,                  -- last AgentStatus state: 'IDLE' 'READY' 'RUNNING' 'FINISHED' 'FAULT' 'LOST'
+  t_ns          INTEGER,               -- agent clock of the last status
+  recv_ns       INTEGER,               -- recorder clock of the last status
+  first_seen_ns INTEGER,               -- recorder clock
+  last_seen_ns  INTEGER                -- recorder clock
+);
+
+-- Every AgentStatus sample (history; agents holds the latest).
+CREATE TABLE IF NOT EXISTS status (
+  id        INTEGER PRIMARY KEY,
+  robot_id  TEXT NOT NULL,
+  kind      TEXT NOT NULL,
+  state     TEXT NOT NULL,
+  trial_id  TEXT,
+  dds_vendor TEXT,
+  mocap_subject TEXT,
+  host      TEXT,
+  t_ns      INTEGER NOT NULL,
+  recv_ns   INTEGER NOT NULL,
+  src_ns    INTEGER NOT NULL,
+  overruns  INTEGER NOT NULL,
+  message   TEXT
+);
+
+-- swarm/telemetry: the robot's dead-reckoned pose and controller state.
+CREATE TABLE IF NOT EXISTS telemetry (
+  id        INTEGER PRIMARY KEY,
+  robot_id  TEXT NOT NULL,
+  trial_id  TEXT,
+  seq       INTEGER NOT NULL,          -- per robot, +1 per sample
+  t_ns      INTEGER NOT NULL,          -- robot clock since START
+  recv_ns   INTEGER NOT NULL,
+  src_ns    INTEGER NOT NULL,
+  x_m       REAL NOT NULL,             -- odom frame
+  y_m       REAL NOT NULL,
+  yaw_rad   REAL NOT NULL,
+  fsm_state TEXT NOT NULL,             -- 'CHOOSE_ANGLE' 'TURNING' 'CHOOSE_STEP' 'MOVING' 'DEBOUNCE'
+                                       -- 'FACE_OBSTACLE' 'CAMERA_WAIT' 'REPEL_TURN' 'REPEL_MOVE' 'STOPPED'
+  ir0 INTEGER, ir1 INTEGER, ir2 INTEGER, ir3 INTEGER,   -- raw IR, index = e-puck sensor number
+  ir4 INTEGER, ir5 INTEGER, ir6 INTEGER, ir7 INTEGER,
+  wheel_left_m_s  REAL,
+  wheel_right_m_s REAL,
+  memory_size     INTEGER,
+  memory_robot    INTEGER,
+  memory_boundary INTEGER,
+  odom_distance_m REAL,
+  overruns        INTEGER,
+  tick            INTEGER
+);
+CREATE INDEX IF NOT EXISTS telemetry_robot_t ON telemetry(robot_id, t_ns);
+
+-- mocap/pose: ground truth from the Vicon bridge or the simulator.
+CREATE TABLE IF NOT EXISTS mocap (
+  id       INTEGER PRIMARY KEY,
+  subject  TEXT NOT NULL,
+  frame    INTEGER NOT NULL,           -- mocap frame number
+  t_ns     INTEGER NOT NULL,           -- mocap clock
+  recv_ns  INTEGER NOT NULL,
+  src_ns   INTEGER NOT NULL,
+  x_m      REAL NOT NULL,              -- mocap (arena) frame
+  y_m      REAL NOT NULL,
+  z_m      REAL NOT NULL,
+  yaw_rad  REAL NOT NULL,              -- heading about +z from the quaternion, [-pi, pi]
+  occluded INTEGER NOT NULL,           -- 1: pose not valid (x/y/z/yaw/quaternion meaningless)
+  qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL, qw REAL NOT NULL
+);
+CREATE INDEX IF NOT EXISTS mocap_subject_t ON mocap(subject, t_ns);
+
+-- swarm/events: controller events, plus AGENT_LOST rows written by the ground
+-- station itself (seq 0, t_ns = ns since the trial's start_ns on the recorder clock).
+CREATE TABLE IF NOT EXISTS events (
+  id        INTEGER PRIMARY KEY,
+  robot_id  TEXT NOT NULL,
+  trial_id  TEXT,
+  seq       INTEGER NOT NULL,
+  t_ns      INTEGER NOT NULL,
+  recv_ns   INTEGER NOT NULL,
+  src_ns    INTEGER NOT NULL,
+  kind      TEXT NOT NULL,             -- 'OBSTACLE_CONFIRMED' 'CAMERA_RESULT' 'POINT_STORED' 'POINT_DUPLICATE'
+                                       -- 'POINT_ESCAPED' 'POINT_FORGOTTEN' 'REPEL_OBSTACLE' 'REPEL_BANNED'
+                                       -- 'TRIAL_START' 'TRIAL_STOP' 'AGENT_LOST' 'FAULT'
+  x_m       REAL,                      -- robot pose at the event, odom frame
+  y_m       REAL,
+  yaw_rad   REAL,
+  point_x_m REAL,                      -- collision point, odom frame
+  point_y_m REAL,
+  obstacle_kind TEXT,                  -- 'UNKNOWN' 'ROBOT' 'BOUNDARY'
+  camera_class  TEXT,                  -- 'NONE' 'ROBOT' 'BOUNDARY' 'NEITHER'
+  sensor    INTEGER,                   -- IR sensor 0-7, -1 none
+  angle_rad REAL,
+  memory_size INTEGER,
+  detail    TEXT
+);
+CREATE INDEX IF NOT EXISTS events_robot_t ON events(robot_id, t_ns);
+
+-- swarm/trial: every TrialCommand sent or seen.
+CREATE TABLE IF NOT EXISTS commands (
+  id          INTEGER PRIMARY KEY,
+  trial_id    TEXT NOT NULL,
+  action      TEXT NOT NULL,           -- 'PREPARE' 'START' 'STOP' 'ABORT'
+  seq         INTEGER NOT NULL,
+  t_ns        INTEGER NOT NULL,        -- ground station wall clock in the command
+  recv_ns     INTEGER NOT NULL,
+  robot_ids   TEXT,                    -- comma-separated
+  seed        INTEGER,
+  duration_s  REAL,
+  params_json TEXT
+);
+
+-- Coverage series C(t): from the live monitor ('live') or the report ('report').
+CREATE TABLE IF NOT EXISTS coverage (
+  id       INTEGER PRIMARY KEY,
+  source   TEXT NOT NULL,              -- 'live' | 'report'
+  t_s      REAL NOT NULL,              -- trial time (s since START on the truth clock)
+  coverage REAL NOT NULL,              -- fraction of arena cells covered, [0, 1]
+  recv_ns  INTEGER NOT NULL            -- recorder clock when computed
+);
+
+-- Per-robot alignment of dead reckoning to truth (DESIGN.md "Analysis definitions").
+CREATE TABLE IF NOT EXISTS alignment (
+  id             INTEGER PRIMARY KEY,
+  robot_id       TEXT NOT NULL,
+  source         TEXT NOT NULL,        -- 'live' | 'report'
+  scale          REAL,                 -- Sim(2) s in odom ~ s R truth + t
+  extent_ratio_x REAL,
+  extent_ratio_y REAL,
+  ate_rmse_m     REAL,                 -- after the SE(2) fit
+  drift_per_m    REAL,
+  pairs          INTEGER,              -- associated samples used
+  recv_ns        INTEGER NOT NULL
+);
+
+-- Any other scalar result: name/value, optionally per robot.
+CREATE TABLE IF NOT EXISTS metrics (
+  id       INTEGER PRIMARY KEY,
+  name     TEXT NOT NULL,              -- e.g. 't95_s', 'coverage_final'
+  robot_id TEXT,                       -- NULL for trial-wide metrics
+  value    REAL,
+  recv_ns  INTEGER NOT NULL
+);
+
+-- Recorder health, one row per topic, updated at every commit.
+CREATE TABLE IF NOT EXISTS recorder_stats (
+  id        INTEGER PRIMARY KEY,
+  topic     TEXT NOT NULL UNIQUE,      -- DDS topic name
+  received  INTEGER NOT NULL,          -- samples handed to the recorder
+  written   INTEGER NOT NULL,          -- rows committed
+  malformed INTEGER NOT NULL,          -- rejected whole (empty key, non-finite number, ...): never half written
+  recv_ns   INTEGER NOT NULL
+);
