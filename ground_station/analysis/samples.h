@@ -86,13 +86,16 @@ struct Point2 {
   double y_m = 0.0;
 };
 
-// The arena floor: a simple polygon in the mocap frame, metres, either winding.
+// The arena floor in the mocap frame, metres: a simple outer polygon (either
+// winding) minus optional holes (obstacles inside the arena; log's arena_json
+// {"outer":[[x,y],...],"holes":[[[x,y],...],...]}).
 struct ArenaPolygon {
-  std::vector<Point2> vertices;
+  std::vector<Point2> vertices;             // outer boundary
+  std::vector<std::vector<Point2>> holes;   // each a simple polygon inside the outer one
 
   // Axis-aligned rectangle [x_min, x_max] x [y_min, y_max].
   static ArenaPolygon Rectangle(double x_min_m, double y_min_m, double x_max_m, double y_max_m) {
-    return ArenaPolygon{{{x_min_m, y_min_m}, {x_max_m, y_min_m}, {x_max_m, y_max_m}, {x_min_m, y_max_m}}};
+    return ArenaPolygon{{{x_min_m, y_min_m}, {x_max_m, y_min_m}, {x_max_m, y_max_m}, {x_min_m, y_max_m}}, {}};
   }
 };
 
@@ -103,7 +106,7 @@ struct TrialData {
   std::vector<TruthSample> truth;  // any order
   std::vector<OdomSample> odom;    // any order
   std::vector<EventSample> events;
-  // Recorder time at which START was published (trial table); 0 = unknown,
+  // Recorder time at which START was published (trial.start_ns); 0 = unknown,
   // then the earliest robot sample defines it (see README "Clocks").
   int64_t start_recv_ns = 0;
 };
