@@ -1,0 +1,44 @@
+// ControllerParams as named values: for the log's trial_params table, the
+// params_json columns and `swarm-gs echo`. Names are the IDL field names (SI
+// units in the suffix); enums are their enumerator names without prefix.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "idl/wire_types.h"
+
+namespace swarm::spec {
+
+// (name, value) for every field, in IDL order. Numbers use round-trip
+// precision; enums are e.g. "TURN_BACK", booleans "true"/"false".
+std::vector<std::pair<std::string, std::string>> ControllerParamsFields(const wire::ControllerParams& params);
+
+// {"rho":0.97,...,"repel_method":"TURN_BACK",...}
+std::string ControllerParamsJson(const wire::ControllerParams& params);
+
+// Enumerator names without their IDL prefix ("TURN_BACK", "MOVING", ...).
+const char* RepelMethodName(wire::RepelMethod v);
+const char* OdometryModeName(wire::OdometryMode v);
+const char* CollisionOffsetName(wire::CollisionOffset v);
+const char* FsmStateName(wire::FsmState v);
+const char* EventKindName(wire::EventKind v);
+const char* ObstacleKindName(wire::ObstacleKind v);
+const char* CameraClassName(wire::CameraClass v);
+const char* TrialActionName(wire::TrialAction v);
+const char* AgentKindName(wire::AgentKind v);
+const char* AgentStateName(wire::AgentState v);
+
+// Inverse of the *Name functions; false when `name` is not an enumerator.
+bool ParseFsmState(const std::string& name, wire::FsmState* out);
+bool ParseEventKind(const std::string& name, wire::EventKind* out);
+bool ParseObstacleKind(const std::string& name, wire::ObstacleKind* out);
+bool ParseCameraClass(const std::string& name, wire::CameraClass* out);
+
+// JSON helpers: a quoted, escaped string; a number with round-trip precision
+// (non-finite numbers become null).
+std::string JsonString(const std::string& s);
+std::string JsonNumber(double v);
+
+}  // namespace swarm::spec
