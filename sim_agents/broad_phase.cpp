@@ -1,0 +1,93 @@
+#include "sim_agents/broad_phase.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::sim {
+
+namespace {
+// Distance between a segment and an axis-aligned box (0 if they touch).
+double SegmentBoxDistance(const Segment& s, Vec2 lo, Vec2 hi) {
+  auto inside = [&](Vec2 p) { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; };
+  if (inside(s.a) || inside(s.b)) return 0.0;
+  const Vec2 c[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+  double best = kNoHit;
+  for (int i = 0; i < 4; ++i) {
+    const Vec2 p = c[i];
+    const Vec2 q = c[(i + 1) % 4];
+    if (SegmentsIntersect(s.a, s.b, p, q)) return 0.0;
+    best = std::min(best, DistanceToSegment2(s, p));
+    best = std::min(best, DistanceToSegment2({p, q}, s.a));
+    best = std::min(best, DistanceToSegment2({p, q}, s.b));
+  }
+  return std::sqrt(best);
+}
+}  // namespace
+
+UniformGrid::UniformGrid(Vec2 min, Vec2 max, double cell_m, const std::vector<Segment>& walls,
+                         double wall_reach_m)
+    : min_(min), inv_cell_(1.0 / cell_m) {
+  nx_ = std::max(1, static_cast<int>(std::ceil((max.x - min.x) * inv_cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((max.y - min.y) * inv_cell_)));
+  const int cells = nx_ * ny_;
+  wall_start_.assign(cells + 1, 0);
+  std::vector<std::vector<uint32_t>> lists(cells);
+  for (uint32_t w = 0; w < walls.size(); ++w) {
+    const Segment& s = walls[w];
+    // Only the cells of the segment's reach-expanded bounding box can qualify.
+    const int x0 = CellX(std::min(s.a.x, s.b.x) - wall_reach_m);
+    const int x1 = CellX(std::max(s.a.x, s.b.x) + wall_reach_m);
+    const int y0 = CellY(std::min(s.a.y, s.b.y) - wall_reach_m);
+    const int y1 = CellY(std::max(s.a.y, s.b.y) + wall_reach_m);
+    for (int cy = y0; cy <= y1; ++cy) {
+      for (int cx = x0; cx <= x1; ++cx) {
+        // Edge cells are open-ended (Cell() clamps), so extend them outward.
+        Vec2 lo{min_.x + cx * cell_m, min_.y + cy * cell_m};
+        Vec2 hi{lo.x + cell_m, lo.y + cell_m};
+        if (cx == 0) lo.x = -1e9;
+        if (cy == 0) lo.y = -1e9;
+        if (cx == nx_ - 1) hi.x = 1e9;
+        if (cy == ny_ - 1) hi.y = 1e9;
+        if (SegmentBoxDistance(s, lo, hi) <= wall_reach_m) lists[cy * nx_ + cx].push_back(w);
+      }
+    }
+  }
+  for (int c = 0; c < cells; ++c) {
+    wall_start_[c + 1] = wall_start_[c] + static_cast<uint32_t>(lists[c].size());
+    wall_index_.insert(wall_index_.end(), lists[c].begin(), lists[c].end());
+  }
+  robot_start_.assign(cells + 1, 0);
+}
+
+void UniformGrid::BinRobots(const std::vector<Vec2>& positions, const std::vector<uint8_t>& active) {
+  const size_t n = positions.size();
+  robot_cell_.resize(n);
+  std::fill(robot_start_.begin(), robot_start_.end(), 0u);
+  size_t count = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    const uint32_t c = static_cast<uint32_t>(Cell(positions[i]));
+    robot_cell_[i] = c;
+    ++robot_start_[c + 1];
+    ++count;
+  }
+  for (size_t c = 1; c < robot_start_.size(); ++c) robot_start_[c] += robot_start_[c - 1];
+  robot_index_.resize(count);
+  // Fill in robot order so each cell lists robots by increasing index (deterministic).
+  std::vector<uint32_t>& fill = robot_cell_;  // reuse: becomes the write cursor per robot
+  for (size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    robot_index_[robot_start_[fill[i]]++] = static_cast<uint32_t>(i);
+  }
+  // robot_start_[c] now holds the end of cell c; shift back to starts.
+  for (size_t c = robot_start_.size() - 1; c > 0; --c) robot_start_[c] = robot_start_[c - 1];
+  robot_start_[0] = 0;
+}
+
+size_t UniformGrid::bytes() const {
+  return (wall_start_.capacity() + wall_index_.capacity() + robot_start_.capacity() + robot_index_.capacity() +
+          robot_cell_.capacity()) *
+         sizeof(uint32_t);
+}
+
+}  // namespace swarm::sim

@@ -1,0 +1,53 @@
+// Uniform-grid broad phase over the arena's bounding box, so sensing and
+// contacts look only at nearby walls and robots and the cost per robot does
+// not grow with the number of robots.
+//
+// Cells are square, `cell_m` wide, in the world frame. Walls are binned once
+// (each cell lists the walls within `wall_reach_m` of any point of the cell);
+// robots are re-binned every tick with a counting sort.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim_agents/geometry.h"
+
+namespace swarm::sim {
+
+class UniformGrid {
+ public:
+  UniformGrid() = default;
+  UniformGrid(Vec2 min, Vec2 max, double cell_m, const std::vector<Segment>& walls, double wall_reach_m);
+
+  int CellX(double x) const { return Clamp(static_cast<int>((x - min_.x) * inv_cell_), nx_); }
+  int CellY(double y) const { return Clamp(static_cast<int>((y - min_.y) * inv_cell_), ny_); }
+  int Cell(Vec2 p) const { return CellY(p.y) * nx_ + CellX(p.x); }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+
+  // Walls near cell c: indices into the wall list, [begin, end).
+  const uint32_t* WallsBegin(int c) const { return wall_index_.data() + wall_start_[c]; }
+  const uint32_t* WallsEnd(int c) const { return wall_index_.data() + wall_start_[c + 1]; }
+
+  // Re-bins the robots at `positions` (only those with active[i] != 0).
+  void BinRobots(const std::vector<Vec2>& positions, const std::vector<uint8_t>& active);
+  // Robots binned in cell (cx, cy), [begin, end); cx, cy must be in range.
+  const uint32_t* RobotsBegin(int cx, int cy) const { return robot_index_.data() + robot_start_[cy * nx_ + cx]; }
+  const uint32_t* RobotsEnd(int cx, int cy) const { return robot_index_.data() + robot_start_[cy * nx_ + cx + 1]; }
+
+  size_t bytes() const;
+
+ private:
+  static int Clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+  Vec2 min_;
+  double inv_cell_ = 1.0;
+  int nx_ = 1;
+  int ny_ = 1;
+  std::vector<uint32_t> wall_start_;
+  std::vector<uint32_t> wall_index_;
+  std::vector<uint32_t> robot_start_;
+  std::vector<uint32_t> robot_index_;
+  std::vector<uint32_t> robot_cell_;
+};
+
+}  // namespace swarm::sim

@@ -1,0 +1,95 @@
+// Planar geometry for the simulated world: vectors, segments, ray casts.
+//
+// Everything is in the world (arena / mocap) frame, metres. Header-only and
+// inline: these run in the inner loop of the IR ray casts.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace swarm::sim {
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+  bool operator==(const Vec2&) const = default;
+};
+
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double Norm2(Vec2 a) { return Dot(a, a); }
+inline double Norm(Vec2 a) { return std::sqrt(Norm2(a)); }
+
+// A wall segment from a to b.
+struct Segment {
+  Vec2 a;
+  Vec2 b;
+};
+
+inline constexpr double kNoHit = std::numeric_limits<double>::infinity();
+
+// Closest point of segment s to p.
+inline Vec2 ClosestPointOnSegment(const Segment& s, Vec2 p) {
+  const Vec2 ab = s.b - s.a;
+  const double len2 = Norm2(ab);
+  double t = len2 > 0.0 ? Dot(p - s.a, ab) / len2 : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return s.a + t * ab;
+}
+
+inline double DistanceToSegment2(const Segment& s, Vec2 p) {
+  return Norm2(p - ClosestPointOnSegment(s, p));
+}
+
+// Distance along the ray o + t d (|d| = 1, t >= 0) to segment s, or kNoHit.
+inline double RaySegment(Vec2 o, Vec2 d, const Segment& s) {
+  const Vec2 e = s.b - s.a;
+  const double denom = Cross(d, e);
+  if (denom == 0.0) return kNoHit;  // parallel: a grazing ray sees nothing
+  const Vec2 w = s.a - o;
+  const double t = Cross(w, e) / denom;
+  const double u = Cross(w, d) / denom;
+  if (t < 0.0 || u < 0.0 || u > 1.0) return kNoHit;
+  return t;
+}
+
+// Distance along the ray o + t d (|d| = 1, t >= 0) to the circle (c, r), or
+// kNoHit. A ray starting inside the circle hits at t = 0.
+inline double RayCircle(Vec2 o, Vec2 d, Vec2 c, double r) {
+  const Vec2 oc = o - c;
+  const double b = Dot(oc, d);
+  const double cc = Norm2(oc) - r * r;
+  if (cc <= 0.0) return 0.0;
+  if (b > 0.0) return kNoHit;  // pointing away
+  const double disc = b * b - cc;
+  if (disc < 0.0) return kNoHit;
+  return -b - std::sqrt(disc);
+}
+
+// True if segments p1-p2 and q1-q2 properly intersect or touch.
+inline bool SegmentsIntersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) {
+  const double d1 = Cross(q2 - q1, p1 - q1);
+  const double d2 = Cross(q2 - q1, p2 - q1);
+  const double d3 = Cross(p2 - p1, q1 - p1);
+  const double d4 = Cross(p2 - p1, q2 - p1);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+    return true;
+  }
+  auto on = [](Vec2 a, Vec2 b, Vec2 p, double d) {
+    return d == 0.0 && p.x >= std::fmin(a.x, b.x) && p.x <= std::fmax(a.x, b.x) &&
+           p.y >= std::fmin(a.y, b.y) && p.y <= std::fmax(a.y, b.y);
+  };
+  return on(q1, q2, p1, d1) || on(q1, q2, p2, d2) || on(p1, p2, q1, d3) || on(p1, p2, q2, d4);
+}
+
+inline double WrapAngle(double a) {
+  constexpr double kPi = 3.14159265358979323846;
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+}  // namespace swarm::sim

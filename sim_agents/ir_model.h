@@ -1,0 +1,55 @@
+// IR proximity response of an e-puck sensor: raw value against the distance
+// from the sensor to the reflecting surface, from the calibration table of
+// data/epuck.md (linear interpolation), with its relative noise.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim_agents/rng.h"
+
+namespace swarm::sim {
+
+// e-puck IR bearings from the heading, counter-clockwise positive, radians
+// (data/epuck.md: -17.2, -45.8, -90, -151.5, 151.5, 90, 45.8, 17.2 deg).
+extern const std::array<double, 8> kIrBearingRad;
+
+class IrModel {
+ public:
+  // `noise_scale` multiplies the table's relative noise (0 = noise-free).
+  explicit IrModel(double noise_scale = 1.0);
+
+  // Mean raw value at `distance_m` from the sensor: the table, linearly
+  // interpolated; beyond 7 cm the last segment's slope is continued to 0
+  // (reached at about 8.8 cm).
+  double MeanValue(double distance_m) const;
+  // Relative noise standard deviation at `distance_m` (interpolated).
+  double RelativeNoise(double distance_m) const;
+  // Farthest distance with a nonzero value, metres.
+  double max_range_m() const { return max_range_m_; }
+
+  // A noisy raw reading, rounded and clamped to [0, 4095]. Uses a look-up
+  // table at 0.05 mm resolution: this runs for every ray that hits.
+  uint16_t Sample(double distance_m, Rng& rng) const {
+    if (!(distance_m < max_range_m_)) return 0;
+    const size_t k = static_cast<size_t>(distance_m * kLutPerM);
+    const double mean = lut_mean_[k];
+    double v = mean;
+    if (noise_scale_ > 0.0) v += mean * lut_rel_sd_[k] * rng.Gaussian();
+    if (v <= 0.0) return 0;
+    if (v >= 4095.0) return 4095;
+    return static_cast<uint16_t>(v + 0.5);
+  }
+  // The same without noise (rounded).
+  uint16_t Exact(double distance_m) const;
+
+ private:
+  static constexpr double kLutPerM = 20000.0;  // 0.05 mm bins
+  double noise_scale_;
+  double max_range_m_;
+  std::vector<float> lut_mean_;
+  std::vector<float> lut_rel_sd_;
+};
+
+}  // namespace swarm::sim

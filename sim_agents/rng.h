@@ -1,0 +1,84 @@
+// Small, fast, portable random streams for the world (xoshiro256** seeded by
+// SplitMix64). Own implementations rather than <random> distributions, whose
+// output differs between standard libraries: the same seed gives the same
+// trial on every platform.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+namespace swarm::sim {
+
+inline uint64_t SplitMix64(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Stable 64-bit hash of a string (FNV-1a), to derive per-robot streams.
+inline uint64_t HashString(std::string_view s) {
+  uint64_t h = 0xCBF29CE484222325ull;
+  for (char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001B3ull;
+  }
+  return h;
+}
+
+// Seed for stream `stream` of robot `robot_id` in a world seeded with `seed`.
+inline uint64_t StreamSeed(uint64_t seed, std::string_view robot_id, uint64_t stream) {
+  uint64_t s = seed ^ HashString(robot_id);
+  SplitMix64(s);
+  return s ^ (stream * 0xD1B54A32D192ED03ull);
+}
+
+class Rng {
+ public:
+  explicit Rng(uint64_t seed = 0) {
+    uint64_t s = seed;
+    for (uint64_t& w : s_) w = SplitMix64(s);
+  }
+  uint64_t Next() {
+    const uint64_t result = Rotl(s_[1] * 5, 7) * 9;
+    const uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = Rotl(s_[3], 45);
+    return result;
+  }
+  // Uniform in [0, 1).
+  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // Standard normal (Marsaglia polar method, second value cached).
+  double Gaussian() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u, v, s;
+    do {
+      u = 2.0 * Uniform() - 1.0;
+      v = 2.0 * Uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double m = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * m;
+    has_spare_ = true;
+    return u * m;
+  }
+  double Gaussian(double mean, double sd) { return mean + sd * Gaussian(); }
+  bool Bernoulli(double p) { return Uniform() < p; }
+
+ private:
+  static uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  uint64_t s_[4];
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+}  // namespace swarm::sim

@@ -1,0 +1,170 @@
+#include "sim_agents/sim_spec.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "robot_agent/controller/controller.h"
+
+namespace swarm::sim {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& field, double value, const std::string& why) {
+  std::ostringstream os;
+  os << field << " = " << value << ": " << why;
+  throw std::invalid_argument(os.str());
+}
+
+void Positive(const std::string& field, double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) Fail(field, v, "must be > 0");
+}
+void NonNegative(const std::string& field, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v)) Fail(field, v, "must be >= 0");
+}
+void InRange(const std::string& field, double v, double lo, double hi) {
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream os;
+    os << "must be in [" << lo << ", " << hi << "]";
+    Fail(field, v, os.str());
+  }
+}
+void CheckNormal(const std::string& field, const Normal& n, double lo, double hi) {
+  InRange(field + ".mean", n.mean, lo, hi);
+  NonNegative(field + ".sd", n.sd);
+}
+
+}  // namespace
+
+uint64_t TicksPerSample(double rate_hz, const std::string& field) {
+  if (!(rate_hz > 0.0) || rate_hz > 100.0) Fail(field, rate_hz, "must be in (0, 100]");
+  const double ticks = 100.0 / rate_hz;
+  const double rounded = std::round(ticks);
+  if (std::fabs(ticks - rounded) > 1e-9) Fail(field, rate_hz, "must divide the 100 Hz tick rate (100, 50, 25, 20, 10, ...)");
+  return static_cast<uint64_t>(rounded);
+}
+
+Arena BuildArena(const ArenaSpec& spec) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  std::vector<Polygon> obstacles(spec.obstacles.begin(), spec.obstacles.end());
+  switch (spec.kind) {
+    case ArenaSpec::Kind::kRectangle: {
+      Positive("arena.width_m", spec.width_m);
+      Positive("arena.height_m", spec.height_m);
+      const Arena box = Arena::Rectangle(spec.width_m, spec.height_m);
+      return Arena(box.outer(), std::move(obstacles), "arena");
+    }
+    case ArenaSpec::Kind::kDeadEnd: {
+      if (!(spec.theta_deg >= 0.0 && spec.theta_deg < 180.0)) Fail("arena.theta_deg", spec.theta_deg, "must be in [0, 180)");
+      Positive("arena.mouth_width_m", spec.mouth_width_m);
+      Positive("arena.depth_m", spec.depth_m);
+      Positive("arena.entry_length_m", spec.entry_length_m);
+      const Arena de = Arena::DeadEnd(spec.theta_deg * kDeg, spec.mouth_width_m, spec.depth_m, spec.entry_length_m);
+      return Arena(de.outer(), std::move(obstacles), "arena");
+    }
+    case ArenaSpec::Kind::kPolygon:
+      return Arena(Polygon(spec.outer.begin(), spec.outer.end()), std::move(obstacles), "arena");
+  }
+  throw std::invalid_argument("arena.kind: unknown kind");
+}
+
+void Validate(const SimSpec& spec) {
+  Positive("robot_radius_m", spec.robot_radius_m);
+  Positive("wheel_radius_m", spec.wheel_radius_m);
+  Positive("axle_m", spec.axle_m);
+  if (spec.steps_per_rev == 0) Fail("steps_per_rev", 0, "must be > 0");
+  Positive("duration_s", spec.duration_s);
+  TicksPerSample(spec.telemetry_rate_hz, "telemetry_rate_hz");
+
+  const OdometryErrorSpec& o = spec.odometry_error;
+  CheckNormal("odometry_error.distance_scale", o.distance_scale, 0.2, 5.0);
+  CheckNormal("odometry_error.turn_scale", o.turn_scale, 0.2, 5.0);
+  CheckNormal("odometry_error.wheel_diameter_ratio", o.wheel_diameter_ratio, 0.5, 2.0);
+  CheckNormal("odometry_error.wheelbase_ratio", o.wheelbase_ratio, 0.5, 2.0);
+  CheckNormal("odometry_error.battery_fade_per_min", o.battery_fade_per_min, 0.0, 1.0);
+  CheckNormal("odometry_error.loop_period_ratio", o.loop_period_ratio, 0.2, 5.0);
+  NonNegative("odometry_error.slip_variance_m", o.slip_variance_m);
+  InRange("odometry_error.loop_jitter_sd", o.loop_jitter_sd, 0.0, 0.5);
+
+  Positive("ir.ring_radius_m", spec.ir.ring_radius_m);
+  NonNegative("ir.noise_scale", spec.ir.noise_scale);
+
+  const CameraSpec& c = spec.camera;
+  NonNegative("camera.lux", c.lux);
+  NonNegative("camera.latency_s", c.latency_s);
+  Positive("camera.range_m", c.range_m);
+  InRange("camera.fov_rad", c.fov_rad, 1e-3, 3.1);
+  Positive("camera.p50_lux", c.p50_lux);
+  Positive("camera.exponent", c.exponent);
+  NonNegative("camera.close_range_m", c.close_range_m);
+
+  const MocapSpec& m = spec.mocap;
+  TicksPerSample(m.rate_hz, "mocap.rate_hz");
+  NonNegative("mocap.noise_xy_m", m.noise_xy_m);
+  NonNegative("mocap.noise_yaw_rad", m.noise_yaw_rad);
+  InRange("mocap.dropout_prob", m.dropout_prob, 0.0, 1.0);
+  NonNegative("mocap.occlusion_rate_hz", m.occlusion_rate_hz);
+  Positive("mocap.occlusion_mean_s", m.occlusion_mean_s);
+
+  controller::Validate(spec.controller);
+
+  const Arena arena = BuildArena(spec.arena);
+  if (spec.robots.empty()) throw std::invalid_argument("robots: at least one robot is needed");
+  std::set<std::string> ids, subjects;
+  const double r = spec.robot_radius_m;
+  for (size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& rb = spec.robots[i];
+    const std::string f = "robots[" + std::to_string(i) + "]";
+    if (rb.id.empty()) throw std::invalid_argument(f + ".id: must not be empty");
+    if (!ids.insert(rb.id).second) throw std::invalid_argument(f + ".id: duplicate id '" + rb.id + "'");
+    const std::string subject = rb.mocap_subject.empty() ? rb.id : rb.mocap_subject;
+    if (!subjects.insert(subject).second) {
+      throw std::invalid_argument(f + ".mocap_subject: duplicate subject '" + subject + "'");
+    }
+    if (rb.body == BodyKind::kReal) continue;
+    const Vec2 p{rb.start.x_m, rb.start.y_m};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(rb.start.yaw_rad)) {
+      throw std::invalid_argument(f + ".start: pose must be finite");
+    }
+    if (!arena.Contains(p)) {
+      std::ostringstream os;
+      os << f << ".start: (" << p.x << ", " << p.y << ") is outside the arena's free space";
+      throw std::invalid_argument(os.str());
+    }
+    if (arena.WallDistance(p) < r) {
+      std::ostringstream os;
+      os << f << ".start: (" << p.x << ", " << p.y << ") is closer than robot_radius_m = " << r << " to a wall";
+      throw std::invalid_argument(os.str());
+    }
+  }
+  // Pairwise start clearance on a hash grid (specs with thousands of robots).
+  const double cell = 2.0 * r;
+  auto key = [&](Vec2 p, int dx, int dy) {
+    const int64_t cx = static_cast<int64_t>(std::floor(p.x / cell)) + dx;
+    const int64_t cy = static_cast<int64_t>(std::floor(p.y / cell)) + dy;
+    return cx * 1000003 + cy;
+  };
+  std::multimap<int64_t, size_t> bins;
+  for (size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& a = spec.robots[i];
+    if (a.body == BodyKind::kReal) continue;
+    const Vec2 pa{a.start.x_m, a.start.y_m};
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        auto range = bins.equal_range(key(pa, dx, dy));
+        for (auto it = range.first; it != range.second; ++it) {
+          const RobotSpec& b = spec.robots[it->second];
+          if (Norm2(pa - Vec2{b.start.x_m, b.start.y_m}) < 4.0 * r * r) {
+            throw std::invalid_argument("robots[" + std::to_string(i) + "].start: overlaps robots[" +
+                                        std::to_string(it->second) + "] (centres closer than 2 * robot_radius_m)");
+          }
+        }
+      }
+    }
+    bins.emplace(key(pa, 0, 0), i);
+  }
+}
+
+}  // namespace swarm::sim

@@ -1,0 +1,150 @@
+// SimSpec: everything the simulated world needs for one trial, as plain data.
+//
+// Built by the ground station from a trial spec's `arena:` / `robots:` /
+// `sim:` sections (or by sim_agents' own YAML reader, spec_yaml.h), validated
+// once by Validate(), then handed to World / Simulation / RunBatch. Units are
+// in the field names; poses are in the world (mocap) frame. Defaults are the
+// calibrated e-puck model documented in sim_agents/README.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "idl/wire_types.h"
+#include "sim_agents/arena.h"
+#include "sim_agents/geometry.h"
+
+namespace swarm::sim {
+
+// A per-robot parameter drawn once per trial from N(mean, sd) (sd = 0: fixed).
+struct Normal {
+  double mean = 0.0;
+  double sd = 0.0;
+  bool operator==(const Normal&) const = default;
+};
+
+struct ArenaSpec {
+  enum class Kind { kRectangle, kDeadEnd, kPolygon };
+  Kind kind = Kind::kRectangle;
+  // kRectangle: [0, width_m] x [0, height_m].
+  double width_m = 1.5;
+  double height_m = 1.0;
+  // kDeadEnd (thesis Figure 4-3): see Arena::DeadEnd.
+  double theta_deg = 0.0;
+  double mouth_width_m = 0.25;
+  double depth_m = 0.30;
+  double entry_length_m = 0.50;
+  // kPolygon: the outer boundary, world frame.
+  std::vector<Vec2> outer;
+  // Inner obstacles, for every kind.
+  std::vector<std::vector<Vec2>> obstacles;
+};
+
+// Where a robot's body and brain live.
+enum class BodyKind {
+  kSim,     // simulated body, controller in the sim process
+  kRemote,  // simulated body, controller in a `robot_agent --body sim` process (DDS)
+  kReal,    // a real robot: not simulated; its pose comes from mocap (mixed trials)
+};
+
+struct RobotSpec {
+  std::string id;             // robot id (Telemetry.robot_id etc.)
+  std::string mocap_subject;  // subject of its MocapPose; empty = id
+  wire::Pose2D start;         // start pose, world frame (ignored for kReal)
+  BodyKind body = BodyKind::kSim;
+};
+
+// Odometry / drive error model (sim_agents/README.md, "Odometry error model").
+// The robot's controller integrates its nominal model; the body moves by
+// these. Self-scale error emerges from them.
+struct OdometryErrorSpec {
+  // Achieved / commanded common-mode wheel speed (the motor speed calibration:
+  // the thesis's "600 = 10 cm/s" gives 7.7 cm/s on a 41 mm wheel). Seen by
+  // the step counters.
+  Normal distance_scale{0.80, 0.05};
+  // Achieved / commanded differential wheel speed (turn calibration; the
+  // thesis's "410 = 90 deg in 0.9 s" overturns by about 14 %). Seen by the
+  // step counters.
+  Normal turn_scale{1.08, 0.04};
+  // True right / left wheel diameter (mean diameter nominal). Not seen by
+  // the step counters.
+  Normal wheel_diameter_ratio{1.0, 0.01};
+  // True / nominal wheel separation. Not seen by the step counters.
+  Normal wheelbase_ratio{1.0, 0.02};
+  // Fractional speed lost per minute of trial (battery fade), linear, >= 0.
+  Normal battery_fade_per_min{0.004, 0.002};
+  // Wheel travel noise: variance per tick = slip_variance_m * |travel|, so
+  // the error's standard deviation grows with the square root of distance.
+  double slip_variance_m = 2e-5;
+  // Mean control-loop period / 10 ms (the wheels turn for the real period,
+  // the time-based odometry counts 10 ms).
+  Normal loop_period_ratio{1.0, 0.01};
+  // Per-tick relative jitter of the loop period (standard deviation).
+  double loop_jitter_sd = 0.05;
+};
+
+struct IrSpec {
+  double ring_radius_m = 0.035;  // sensors on the body rim
+  double noise_scale = 1.0;      // multiplies data/epuck.md's relative noise; 0 = noise-free
+};
+
+// Camera classification model (README, "Camera model").
+struct CameraSpec {
+  double lux = 310.0;             // arena illuminance
+  double latency_s = 0.10;        // request to answer
+  double range_m = 0.15;          // what is farther is "neither"
+  double fov_rad = 0.84;          // PO3030K field of view
+  // Misrecognition probability p(L) = 1 / (1 + (L / p50_lux)^exponent),
+  // fitted to thesis Table 4-2 (pooled 29.3 % at 310 lux, 46.2 % at 147 lux).
+  double p50_lux = 125.8;
+  double exponent = 0.974;
+  // Below this distance the target fills the image and gets darker:
+  // effective lux = lux * distance / close_range_m.
+  double close_range_m = 0.02;
+};
+
+struct MocapSpec {
+  double rate_hz = 100.0;          // must divide the 100 Hz tick rate
+  double noise_xy_m = 0.0;         // position noise sd
+  double noise_yaw_rad = 0.0;      // heading noise sd
+  double dropout_prob = 0.0;       // probability a frame of a subject is not sent
+  double occlusion_rate_hz = 0.0;  // rate at which occlusion episodes start, per subject
+  double occlusion_mean_s = 0.5;   // mean occlusion episode length (exponential)
+};
+
+struct SimSpec {
+  ArenaSpec arena;
+  std::vector<RobotSpec> robots;
+  OdometryErrorSpec odometry_error;
+  IrSpec ir;
+  CameraSpec camera;
+  MocapSpec mocap;
+  // Body geometry (data/epuck.md); the controller's own copies are in `controller`.
+  double robot_radius_m = 0.035;
+  double wheel_radius_m = 0.0205;
+  double axle_m = 0.053;
+  uint32_t steps_per_rev = 1000;
+  // World seed: error draws, sensor noise, mocap noise. In batch mode also
+  // the trial seed of the controllers (RobotSeed(seed, id)); in DDS mode the
+  // controllers take TrialCommand.seed (the ground station sends the same).
+  uint64_t seed = 1;
+  wire::ControllerParams controller;  // batch mode; DDS mode takes TrialCommand.params
+  double duration_s = 600.0;          // batch mode run length; DDS mode: until STOP (or duration if > 0)
+  double telemetry_rate_hz = 20.0;    // as robot_agent's default
+  std::string trial_id = "batch";
+};
+
+// Throws std::invalid_argument naming the first bad field, e.g.
+// "robots[2].start: overlaps robots[0]" or "camera.lux = -3: must be > 0".
+// Checks start poses against the arena (inside, clear of walls and of each other).
+void Validate(const SimSpec& spec);
+
+// The arena a spec describes. Throws std::invalid_argument naming the field.
+Arena BuildArena(const ArenaSpec& spec);
+
+// Ticks between two samples of a rate that must divide the 100 Hz tick rate.
+// Throws std::invalid_argument naming `field` otherwise.
+uint64_t TicksPerSample(double rate_hz, const std::string& field);
+
+}  // namespace swarm::sim

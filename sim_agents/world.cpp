@@ -1,0 +1,295 @@
+#include "sim_agents/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim_agents/camera_model.h"
+
+namespace swarm::sim {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+// Streams of a robot's random numbers (independent, so e.g. IR noise draws
+// never shift the drive noise).
+enum Stream : uint64_t { kErrorsStream = 1, kMotionStream, kSensorStream, kCameraStream };
+}  // namespace
+
+World::World(const SimSpec& spec)
+    : spec_((Validate(spec), spec)),
+      arena_(BuildArena(spec.arena)),
+      ir_(spec.ir.noise_scale),
+      radius_m_(spec.robot_radius_m),
+      ir_reach_m_(spec.ir.ring_radius_m + ir_.max_range_m()),
+      step_len_m_(2.0 * kPi * spec.wheel_radius_m / spec.steps_per_rev),
+      camera_latency_ticks_(std::llround(spec.camera.latency_s / kTickS)) {
+  // A robot's 3 x 3 cell neighbourhood must hold everything its IR, camera
+  // and contacts can reach (plus a tick of motion of the neighbours).
+  const double robot_reach = std::max(ir_reach_m_, radius_m_ + spec.camera.range_m) + radius_m_;
+  const double cell = robot_reach + 0.005;
+  const double wall_reach = std::max(ir_reach_m_, radius_m_ + spec.camera.range_m) + 0.005;
+  grid_ = UniformGrid(arena_.min(), arena_.max(), cell, arena_.walls(), wall_reach);
+
+  const size_t n = spec.robots.size();
+  pos_.resize(n);
+  yaw_.resize(n);
+  active_.assign(n, 0);
+  active_sim_.assign(n, 0);
+  robots_.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    const RobotSpec& rs = spec.robots[i];
+    Robot r;
+    Rng error_rng(StreamSeed(spec.seed, rs.id, kErrorsStream));
+    r.errors = DrawDriveErrors(spec.odometry_error, error_rng);
+    r.motion_rng = Rng(StreamSeed(spec.seed, rs.id, kMotionStream));
+    r.sensor_rng = Rng(StreamSeed(spec.seed, rs.id, kSensorStream));
+    r.camera_rng = Rng(StreamSeed(spec.seed, rs.id, kCameraStream));
+    robots_.push_back(r);
+    pos_[i] = {rs.start.x_m, rs.start.y_m};
+    yaw_[i] = WrapAngle(rs.start.yaw_rad);
+    if (rs.body != BodyKind::kReal) {
+      active_[i] = 1;
+      active_sim_[i] = 1;
+    }
+  }
+  for (size_t k = 0; k < 8; ++k) ir_dir_body_[k] = {std::cos(kIrBearingRad[k]), std::sin(kIrBearingRad[k])};
+}
+
+void World::EnsureGrid() {
+  if (!grid_dirty_) return;
+  grid_.BinRobots(pos_, active_);
+  grid_dirty_ = false;
+}
+
+void World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir) {
+  ir.fill(0);
+  const Vec2 p = pos_[i];
+  const double reach2 = ir_reach_m_ * ir_reach_m_;
+  // Candidates: walls and discs the IR of this robot can reach.
+  uint32_t walls[32];
+  uint32_t discs[32];
+  int nw = 0;
+  int nd = 0;
+  const Segment* wall_data = arena_.walls().data();
+  if (with_walls) {
+    const int c = grid_.Cell(p);
+    for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c) && nw < 32; ++w) {
+      if (DistanceToSegment2(wall_data[*w], p) <= reach2) walls[nw++] = *w;
+    }
+  }
+  const double disc_reach = ir_reach_m_ + radius_m_;
+  const double disc_reach2 = disc_reach * disc_reach;
+  const int cx = grid_.CellX(p.x);
+  const int cy = grid_.CellY(p.y);
+  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
+    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
+      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
+        if (*j == i || (!with_real && !active_sim_[*j])) continue;
+        if (Norm2(pos_[*j] - p) <= disc_reach2 && nd < 32) discs[nd++] = *j;
+      }
+    }
+  }
+  if (nw == 0 && nd == 0) return;  // the common case: nothing in range
+  const double c = std::cos(yaw_[i]);
+  const double s = std::sin(yaw_[i]);
+  const double ring = spec_.ir.ring_radius_m;
+  Rng& rng = robots_[i].sensor_rng;
+  for (size_t k = 0; k < 8; ++k) {
+    const Vec2 b = ir_dir_body_[k];
+    const Vec2 d{c * b.x - s * b.y, s * b.x + c * b.y};
+    const Vec2 o = p + ring * d;
+    double best = kNoHit;
+    for (int w = 0; w < nw; ++w) best = std::min(best, RaySegment(o, d, wall_data[walls[w]]));
+    for (int j = 0; j < nd; ++j) best = std::min(best, RayCircle(o, d, pos_[discs[j]], radius_m_));
+    ir[k] = ir_.Sample(best, rng);
+  }
+}
+
+void World::Sense(size_t i, controller::SensorFrame& frame) {
+  EnsureGrid();
+  CastIr(i, true, true, frame.ir);
+  Robot& r = robots_[i];
+  frame.camera = wire::CameraClass::kNone;
+  if (r.camera_pending && tick_ >= r.camera_due_tick) {
+    frame.camera = r.pending_shot.answer;
+    r.last_shot = r.pending_shot;
+    r.camera_pending = false;
+  }
+  frame.steps = std::array<int32_t, 2>{static_cast<int32_t>(std::llround(r.steps_left)),
+                                       static_cast<int32_t>(std::llround(r.steps_right))};
+}
+
+std::array<uint16_t, 8> World::VirtualIr(size_t i) {
+  EnsureGrid();
+  std::array<uint16_t, 8> ir{};
+  if (active_[i]) CastIr(i, false, false, ir);
+  return ir;
+}
+
+CameraShot World::TakeShot(size_t i) {
+  CameraShot shot;
+  shot.request_tick = tick_;
+  const Vec2 p = pos_[i];
+  const Vec2 f{std::cos(yaw_[i]), std::sin(yaw_[i])};
+  const Vec2 o = p + radius_m_ * f;
+  const double half_fov = 0.5 * spec_.camera.fov_rad;
+  const double range = spec_.camera.range_m;
+  // Nearest wall along the centre and the two edge rays of the view.
+  double wall = kNoHit;
+  const int c = grid_.Cell(p);
+  for (double a : {0.0, -half_fov, half_fov}) {
+    const Vec2 d{f.x * std::cos(a) - f.y * std::sin(a), f.x * std::sin(a) + f.y * std::cos(a)};
+    for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c); ++w) {
+      wall = std::min(wall, RaySegment(o, d, arena_.walls()[*w]));
+    }
+  }
+  // Nearest robot disc (any part of it) inside the view.
+  double robot = kNoHit;
+  const int cx = grid_.CellX(p.x);
+  const int cy = grid_.CellY(p.y);
+  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
+    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
+      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
+        if (*j == i) continue;
+        const Vec2 d = pos_[*j] - p;
+        const double dist = Norm(d);
+        const double surface = dist - 2.0 * radius_m_;
+        if (surface > range) continue;
+        const double bearing = std::atan2(Cross(f, d), Dot(f, d));
+        const double half_size = dist > radius_m_ ? std::asin(std::min(1.0, radius_m_ / dist)) : kPi;
+        if (std::fabs(bearing) - half_size <= half_fov) robot = std::min(robot, std::max(0.0, surface));
+      }
+    }
+  }
+  if (robot <= range && robot <= wall) {
+    shot.truth = wire::CameraClass::kRobot;
+    shot.distance_m = robot;
+  } else if (wall <= range) {
+    shot.truth = wire::CameraClass::kBoundary;
+    shot.distance_m = wall;
+  } else {
+    shot.truth = wire::CameraClass::kNeither;
+    shot.distance_m = range;
+  }
+  shot.answer = CameraAnswer(spec_.camera, shot.truth, shot.distance_m, robots_[i].camera_rng);
+  return shot;
+}
+
+bool World::TryMove(size_t i, Vec2 target) {
+  const Vec2 p = pos_[i];
+  const double r2 = radius_m_ * radius_m_;
+  const int c = grid_.Cell(p);
+  const Segment* wall_data = arena_.walls().data();
+  for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c); ++w) {
+    const double d2 = DistanceToSegment2(wall_data[*w], target);
+    // Blocked if it would overlap, unless it is already overlapping (a real
+    // robot's disc moved into it) and this move reduces the overlap.
+    if (d2 < r2 && d2 < DistanceToSegment2(wall_data[*w], p)) return false;
+  }
+  const double contact2 = 4.0 * r2;
+  const int cx = grid_.CellX(p.x);
+  const int cy = grid_.CellY(p.y);
+  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
+    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
+      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
+        if (*j == i) continue;
+        const double d2 = Norm2(target - pos_[*j]);
+        if (d2 < contact2 && d2 < Norm2(p - pos_[*j])) return false;
+      }
+    }
+  }
+  pos_[i] = target;
+  return true;
+}
+
+void World::MoveWithContacts(size_t i, Vec2 delta) {
+  if (delta.x == 0.0 && delta.y == 0.0) return;
+  const Vec2 p = pos_[i];
+  Robot& r = robots_[i];
+  if (TryMove(i, p + delta)) {
+    r.true_distance_m += Norm(delta);
+    return;
+  }
+  ++r.blocked_ticks;
+  // Slide: drop the motion component into the nearest obstacle and retry once.
+  const double r2 = radius_m_ * radius_m_;
+  const Vec2 target = p + delta;
+  Vec2 normal{0.0, 0.0};
+  double deepest = 0.0;  // overlap depth of the candidate target
+  const int c = grid_.Cell(p);
+  for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c); ++w) {
+    const Segment& s = arena_.walls()[*w];
+    const double d2 = DistanceToSegment2(s, target);
+    if (d2 < r2 && radius_m_ - std::sqrt(d2) > deepest) {
+      deepest = radius_m_ - std::sqrt(d2);
+      normal = p - ClosestPointOnSegment(s, p);
+    }
+  }
+  const int cx = grid_.CellX(p.x);
+  const int cy = grid_.CellY(p.y);
+  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
+    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
+      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
+        if (*j == i) continue;
+        const double d2 = Norm2(target - pos_[*j]);
+        if (d2 < 4.0 * r2 && 2.0 * radius_m_ - std::sqrt(d2) > deepest) {
+          deepest = 2.0 * radius_m_ - std::sqrt(d2);
+          normal = p - pos_[*j];
+        }
+      }
+    }
+  }
+  const double len = Norm(normal);
+  if (len <= 0.0) return;
+  normal = (1.0 / len) * normal;
+  const double into = Dot(delta, normal);
+  if (into >= 0.0) return;
+  const Vec2 slide = delta - into * normal;
+  if (TryMove(i, p + slide)) r.true_distance_m += Norm(slide);
+}
+
+void World::Step(const std::vector<controller::WheelCommand>& commands) {
+  EnsureGrid();
+  const double t_s = static_cast<double>(tick_) * kTickS;
+  const OdometryErrorSpec& oe = spec_.odometry_error;
+  const double axle = spec_.axle_m;
+  const size_t n = robots_.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (!active_sim_[i]) continue;
+    Robot& r = robots_[i];
+    const controller::WheelCommand& cmd = commands[i];
+    if (cmd.camera_request && !r.camera_pending) {
+      r.pending_shot = TakeShot(i);
+      r.camera_pending = true;
+      r.camera_due_tick = tick_ + static_cast<uint64_t>(std::max<int64_t>(1, camera_latency_ticks_));
+    }
+    const WheelTravel w = DriveTick(r.errors, oe, cmd.left_m_s, cmd.right_m_s, t_s, kTickS, r.motion_rng);
+    r.steps_left += w.steps_left_m / step_len_m_;
+    r.steps_right += w.steps_right_m / step_len_m_;
+    const double d = 0.5 * (w.ground_left_m + w.ground_right_m);
+    const double dyaw = (w.ground_right_m - w.ground_left_m) / (axle * r.errors.wheelbase_ratio);
+    const double mid = yaw_[i] + 0.5 * dyaw;
+    double yaw = yaw_[i] + dyaw;  // |dyaw| is tiny: one wrap suffices
+    if (yaw > kPi) yaw -= 2.0 * kPi;
+    if (yaw < -kPi) yaw += 2.0 * kPi;
+    yaw_[i] = yaw;
+    MoveWithContacts(i, {d * std::cos(mid), d * std::sin(mid)});
+  }
+  ++tick_;
+  grid_dirty_ = true;
+}
+
+void World::SetExternalPose(size_t i, const wire::Pose2D& pose_W) {
+  if (active_sim_[i]) return;
+  pos_[i] = {pose_W.x_m, pose_W.y_m};
+  yaw_[i] = WrapAngle(pose_W.yaw_rad);
+  active_[i] = 1;
+  grid_dirty_ = true;
+}
+
+size_t World::bytes_per_robot() const {
+  const size_t n = std::max<size_t>(1, robots_.size());
+  return sizeof(Robot) + sizeof(Vec2) + sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
+         grid_.bytes() / n;
+}
+
+}  // namespace swarm::sim

@@ -1,0 +1,128 @@
+// The simulated world: e-puck discs in a polygon arena, stepped by 10 ms
+// ticks. Pure (no DDS, no clock, no threads): given the same spec and the
+// same wheel commands it produces the same trajectory, bit for bit.
+//
+// Each tick the caller first reads every robot's sensor frame (Sense), then
+// applies one wheel command per robot (Step). Bodies move with their drawn
+// drive errors (odometry_error.h); contacts never let two bodies, or a body
+// and a wall, overlap: a body pushing an obstacle slips along it or stalls,
+// while its motors (and step counters) keep turning.
+//
+// Robots of BodyKind::kReal are not simulated: their discs follow poses set
+// by SetExternalPose (from mocap) and act as moving obstacles.
+//
+// Frames: poses are in the world (mocap) frame, metres and radians.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "idl/wire_types.h"
+#include "robot_agent/controller/controller.h"
+#include "sim_agents/arena.h"
+#include "sim_agents/broad_phase.h"
+#include "sim_agents/ir_model.h"
+#include "sim_agents/odometry_error.h"
+#include "sim_agents/rng.h"
+#include "sim_agents/sim_spec.h"
+
+namespace swarm::sim {
+
+// The controller's 10 ms tick is the world's tick.
+using controller::kTickNs;
+using controller::kTickS;
+
+// What the camera saw when asked (ground truth of a classification).
+struct CameraShot {
+  wire::CameraClass truth = wire::CameraClass::kNone;
+  wire::CameraClass answer = wire::CameraClass::kNone;
+  double distance_m = 0.0;
+  uint64_t request_tick = 0;
+};
+
+class World {
+ public:
+  // Validates the spec (throws std::invalid_argument naming the field).
+  explicit World(const SimSpec& spec);
+
+  size_t size() const { return robots_.size(); }
+  const SimSpec& spec() const { return spec_; }
+  const Arena& arena() const { return arena_; }
+  const RobotSpec& robot(size_t i) const { return spec_.robots[i]; }
+  bool simulated(size_t i) const { return active_sim_[i] != 0; }
+  uint64_t tick() const { return tick_; }
+  int64_t t_ns() const { return static_cast<int64_t>(tick_) * kTickNs; }
+
+  // True pose, world frame.
+  wire::Pose2D pose(size_t i) const { return {pos_[i].x, pos_[i].y, yaw_[i]}; }
+  const DriveErrors& errors(size_t i) const { return robots_[i].errors; }
+  // Distance the body really travelled (ground, after contacts), metres.
+  double true_distance_m(size_t i) const { return robots_[i].true_distance_m; }
+  // Ticks in which a contact blocked part of the commanded motion.
+  uint64_t blocked_ticks(size_t i) const { return robots_[i].blocked_ticks; }
+  // The last camera shot of robot i (for tests and misrecognition truth).
+  const CameraShot& last_camera(size_t i) const { return robots_[i].last_shot; }
+
+  // Sensor frame of simulated robot i at the current tick: 8 IR readings,
+  // the camera answer that falls due this tick (else kNone) and the wheel
+  // step counters.
+  void Sense(size_t i, controller::SensorFrame& frame);
+  // IR readings that the simulated bodies cause on real robot i's sensors
+  // (walls are real for it, so they are not included).
+  std::array<uint16_t, 8> VirtualIr(size_t i);
+
+  // Applies one command per robot (entries of kReal robots are ignored) for
+  // one tick, resolves contacts and advances the clock by 10 ms.
+  void Step(const std::vector<controller::WheelCommand>& commands);
+
+  // Moves real robot i's disc (from mocap). No effect on simulated robots.
+  void SetExternalPose(size_t i, const wire::Pose2D& pose_W);
+
+  // Heap bytes held per robot by the world (state, streams, broad phase).
+  size_t bytes_per_robot() const;
+
+ private:
+  struct Robot {
+    DriveErrors errors;
+    Rng motion_rng;
+    Rng sensor_rng;
+    Rng camera_rng;
+    double steps_left = 0.0;  // cumulative motor steps
+    double steps_right = 0.0;
+    double true_distance_m = 0.0;
+    uint64_t blocked_ticks = 0;
+    bool camera_pending = false;
+    uint64_t camera_due_tick = 0;
+    CameraShot pending_shot;
+    CameraShot last_shot;
+  };
+
+  void EnsureGrid();
+  // IR of robot i against walls (if with_walls) and the discs of other
+  // robots (only simulated ones if !with_real).
+  void CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir);
+  CameraShot TakeShot(size_t i);
+  // Moves robot i by `delta` without overlap; returns the accepted fraction.
+  bool TryMove(size_t i, Vec2 target);
+  void MoveWithContacts(size_t i, Vec2 delta);
+
+  SimSpec spec_;
+  Arena arena_;
+  IrModel ir_;
+  UniformGrid grid_;
+  bool grid_dirty_ = true;
+  double radius_m_;
+  double ir_reach_m_;     // from the centre: ring radius + IR range
+  double step_len_m_;     // nominal wheel surface per motor step
+  int64_t camera_latency_ticks_;
+  uint64_t tick_ = 0;
+  std::vector<Vec2> pos_;
+  std::vector<double> yaw_;
+  std::vector<uint8_t> active_;      // has a disc (all robots; real ones once seen)
+  std::vector<uint8_t> active_sim_;  // simulated body
+  std::vector<Robot> robots_;
+  std::array<Vec2, 8> ir_dir_body_;  // unit ray directions in the body frame
+};
+
+}  // namespace swarm::sim
