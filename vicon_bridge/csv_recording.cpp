@@ -1,0 +1,268 @@
+#include "vicon_bridge/csv_recording.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+
+namespace swarm::vicon {
+namespace {
+
+struct Line {
+  int number = 0;
+  std::vector<std::string> cells;
+};
+
+std::string TrimCell(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r\"");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r\"");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+std::vector<std::string> SplitCells(std::string_view line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    cells.push_back(TrimCell(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+bool IsBlank(const Line& line) {
+  for (const auto& c : line.cells) {
+    if (!c.empty()) return false;
+  }
+  return true;
+}
+
+const std::string& Cell(const Line& line, size_t i) {
+  static const std::string kEmpty;
+  return i < line.cells.size() ? line.cells[i] : kEmpty;
+}
+
+[[noreturn]] void Fail(const std::string& path, int line, const std::string& message) {
+  throw std::invalid_argument(path + ":" + std::to_string(line) + ": " + message);
+}
+
+bool ParseDouble(const std::string& s, double& value) {
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  return ec == std::errc() && ptr == end;
+}
+
+std::string StripNamePrefix(const std::string& cell) {
+  for (std::string_view prefix : {"Global Angle ", "Global Position ", "Global Rotation ", "Global Translation "}) {
+    if (cell.rfind(prefix, 0) == 0) return TrimCell(std::string_view(cell).substr(prefix.size()));
+  }
+  return cell;
+}
+
+// Column indices of one subject's block; -1 = absent.
+struct SubjectColumns {
+  std::string name;
+  int name_column = 0;
+  std::array<int, 3> t{-1, -1, -1};
+  std::array<int, 3> r{-1, -1, -1};
+  std::array<double, 3> t_scale_to_mm{1, 1, 1};
+  std::array<double, 3> r_scale_to_rad{1, 1, 1};
+};
+
+}  // namespace
+
+CsvRecording ParseViconCsv(const std::string& text, const std::string& path) {
+  std::vector<Line> lines;
+  {
+    std::istringstream in(text);
+    std::string raw;
+    int number = 0;
+    while (std::getline(in, raw)) {
+      ++number;
+      if (number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // UTF-8 BOM
+      lines.push_back(Line{number, SplitCells(raw)});
+    }
+  }
+  if (lines.empty()) Fail(path, 1, "empty file");
+
+  // Find the section header: "Objects", else "Segments", else "Trajectories".
+  size_t header = lines.size();
+  std::string section;
+  for (std::string_view wanted : {"Objects", "Segments", "Trajectories"}) {
+    for (size_t i = 0; i < lines.size(); ++i) {
+      if (Cell(lines[i], 0) == wanted && IsBlank(Line{0, {lines[i].cells.begin() + 1, lines[i].cells.end()}})) {
+        header = i;
+        section = std::string(wanted);
+        break;
+      }
+    }
+    if (header < lines.size()) break;
+  }
+  if (header == lines.size()) {
+    Fail(path, 1, "no 'Objects', 'Segments' or 'Trajectories' section header (is this a Vicon CSV export?)");
+  }
+  if (header + 4 >= lines.size()) {
+    Fail(path, lines.back().number, "section '" + section + "' ends before its rate, names, labels and units rows");
+  }
+  const Line& rate_line = lines[header + 1];
+  const Line& names_line = lines[header + 2];
+  const Line& labels_line = lines[header + 3];
+  const Line& units_line = lines[header + 4];
+
+  CsvRecording rec;
+  rec.path = path;
+  rec.section = section;
+  if (!ParseDouble(Cell(rate_line, 0), rec.frame_rate_hz) || !(rec.frame_rate_hz > 0) ||
+      !std::isfinite(rec.frame_rate_hz)) {
+    Fail(path, rate_line.number, "expected the frame rate in Hz (a positive number), got '" + Cell(rate_line, 0) + "'");
+  }
+
+  // Frame column by label.
+  int frame_column = -1;
+  for (size_t i = 0; i < labels_line.cells.size(); ++i) {
+    if (labels_line.cells[i] == "Frame") {
+      frame_column = static_cast<int>(i);
+      break;
+    }
+  }
+  if (frame_column < 0) Fail(path, labels_line.number, "no 'Frame' column label");
+
+  // Subject blocks: a name cell opens a block that runs to the next different name.
+  std::vector<SubjectColumns> subjects;
+  for (size_t i = 0; i < names_line.cells.size(); ++i) {
+    if (names_line.cells[i].empty()) continue;
+    const std::string name = StripNamePrefix(names_line.cells[i]);
+    if (name.empty()) continue;
+    if (subjects.empty() || subjects.back().name != name) {
+      for (const auto& s : subjects) {
+        if (s.name == name) {
+          Fail(path, names_line.number, "subject '" + name + "' appears in two separate column blocks");
+        }
+      }
+      subjects.push_back(SubjectColumns{name, static_cast<int>(i)});
+    }
+  }
+  if (subjects.empty()) Fail(path, names_line.number, "no subject names in the names row");
+
+  const size_t width = std::max(labels_line.cells.size(), names_line.cells.size());
+  for (size_t s = 0; s < subjects.size(); ++s) {
+    SubjectColumns& sub = subjects[s];
+    const size_t end = s + 1 < subjects.size() ? static_cast<size_t>(subjects[s + 1].name_column) : width;
+    for (size_t c = static_cast<size_t>(sub.name_column); c < end; ++c) {
+      const std::string& label = Cell(labels_line, c);
+      const std::string& unit = Cell(units_line, c);
+      int* slot = nullptr;
+      double* scale = nullptr;
+      bool is_rotation = false;
+      static const std::array<std::string_view, 3> kT{"TX", "TY", "TZ"}, kXyz{"X", "Y", "Z"}, kR{"RX", "RY", "RZ"};
+      for (int k = 0; k < 3; ++k) {
+        if (label == kT[k] || label == kXyz[k]) { slot = &sub.t[k]; scale = &sub.t_scale_to_mm[k]; }
+        if (label == kR[k]) { slot = &sub.r[k]; scale = &sub.r_scale_to_rad[k]; is_rotation = true; }
+      }
+      if (slot == nullptr) continue;  // other columns (quality, helical, ...) are ignored
+      if (*slot >= 0) {
+        Fail(path, labels_line.number, "subject '" + sub.name + "': label '" + label + "' appears twice");
+      }
+      *slot = static_cast<int>(c);
+      if (is_rotation) {
+        if (unit == "rad" || unit.empty()) *scale = 1.0;
+        else if (unit == "deg") *scale = std::numbers::pi / 180.0;
+        else Fail(path, units_line.number, "column " + std::to_string(c + 1) + " (" + label + " of '" + sub.name +
+                                               "'): unknown rotation unit '" + unit + "' (expected rad or deg)");
+      } else {
+        if (unit == "mm" || unit.empty()) *scale = 1.0;
+        else if (unit == "m") *scale = 1000.0;
+        else Fail(path, units_line.number, "column " + std::to_string(c + 1) + " (" + label + " of '" + sub.name +
+                                               "'): unknown length unit '" + unit + "' (expected mm or m)");
+      }
+    }
+    const bool has_t = sub.t[0] >= 0 && sub.t[1] >= 0 && sub.t[2] >= 0;
+    const int n_r = (sub.r[0] >= 0) + (sub.r[1] >= 0) + (sub.r[2] >= 0);
+    if (!has_t) Fail(path, labels_line.number, "subject '" + sub.name + "': missing TX, TY or TZ column");
+    if (n_r != 0 && n_r != 3) Fail(path, labels_line.number, "subject '" + sub.name + "': needs all of RX, RY, RZ");
+    if (n_r == 0 && section != "Trajectories") {
+      Fail(path, labels_line.number, "subject '" + sub.name + "': no RX, RY, RZ columns");
+    }
+    rec.subjects.push_back(sub.name);
+  }
+
+  // Data rows until a blank line, the next section or the end.
+  uint64_t previous_frame = 0;
+  for (size_t i = header + 5; i < lines.size(); ++i) {
+    const Line& line = lines[i];
+    if (IsBlank(line)) break;
+    const std::string& frame_cell = Cell(line, static_cast<size_t>(frame_column));
+    double frame_value = 0;
+    if (!ParseDouble(frame_cell, frame_value)) {
+      if (line.cells.size() >= 1 && !line.cells[0].empty() && IsBlank(Line{0, {line.cells.begin() + 1, line.cells.end()}})) {
+        break;  // next section header
+      }
+      Fail(path, line.number, "column " + std::to_string(frame_column + 1) + " (Frame): not a frame number '" +
+                                  frame_cell + "'");
+    }
+    if (frame_value < 0 || frame_value != std::floor(frame_value) || frame_value > 1e15) {
+      Fail(path, line.number, "Frame: not a non-negative integer '" + frame_cell + "'");
+    }
+    CsvFrame frame;
+    frame.frame_number = static_cast<uint64_t>(frame_value);
+    frame.line = line.number;
+    if (!rec.frames.empty() && frame.frame_number <= previous_frame) {
+      Fail(path, line.number, "Frame " + frame_cell + " is not after the previous frame " +
+                                  std::to_string(previous_frame));
+    }
+    previous_frame = frame.frame_number;
+    for (const SubjectColumns& sub : subjects) {
+      TrackerObject& object = frame.objects.emplace_back();
+      object.name = sub.name;
+      bool occluded = false;
+      auto read = [&](int column, double scale, double& out, const char* label) {
+        if (column < 0) {
+          out = 0.0;
+          return;
+        }
+        const std::string& cell = Cell(line, static_cast<size_t>(column));
+        if (cell.empty()) {
+          occluded = true;
+          return;
+        }
+        double v = 0;
+        if (!ParseDouble(cell, v) || !std::isfinite(v)) {
+          Fail(path, line.number, "column " + std::to_string(column + 1) + " (" + label + " of '" + sub.name +
+                                      "'): not a finite number '" + cell + "'");
+        }
+        out = v * scale;
+      };
+      static const char* kTLabels[3] = {"TX", "TY", "TZ"};
+      static const char* kRLabels[3] = {"RX", "RY", "RZ"};
+      for (int k = 0; k < 3; ++k) {
+        read(sub.t[k], sub.t_scale_to_mm[k], object.translation_mm[k], kTLabels[k]);
+        read(sub.r[k], sub.r_scale_to_rad[k], object.rotation_rad[k], kRLabels[k]);
+      }
+      if (occluded) {
+        object.translation_mm = {0, 0, 0};
+        object.rotation_rad = {0, 0, 0};
+      }
+      frame.occluded.push_back(occluded);
+    }
+    rec.frames.push_back(std::move(frame));
+  }
+  if (rec.frames.empty()) Fail(path, units_line.number + 1, "no data rows after the units row");
+  return rec;
+}
+
+CsvRecording ReadViconCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the CSV file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseViconCsv(text.str(), path);
+}
+
+}  // namespace swarm::vicon

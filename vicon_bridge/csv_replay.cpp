@@ -1,0 +1,83 @@
+#include "vicon_bridge/csv_replay.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace swarm::vicon {
+
+void ReplayOptions::Validate() const {
+  if (!as_fast_as_possible && (!(speed > 0.0) || !std::isfinite(speed) || speed > 1e6)) {
+    throw std::invalid_argument("--speed: must be a positive number or 'max', got " + std::to_string(speed));
+  }
+}
+
+ReplayOptions ParseReplaySpeed(const std::string& text) {
+  ReplayOptions options;
+  if (text == "max") {
+    options.as_fast_as_possible = true;
+    return options;
+  }
+  size_t used = 0;
+  try {
+    options.speed = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) {
+    throw std::invalid_argument("--speed: expected a positive number or 'max', got '" + text + "'");
+  }
+  options.Validate();
+  return options;
+}
+
+ReplayClock SteadyReplayClock() {
+  ReplayClock clock;
+  clock.now_ns = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
+  clock.sleep_until = [](int64_t until_ns) {
+    std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::nanoseconds(until_ns)));
+  };
+  return clock;
+}
+
+ReplayResult ReplayCsv(const CsvRecording& recording, const ReplayOptions& options, const ReplayClock& clock,
+                       const std::function<void(const CsvFrame&)>& on_frame, const std::atomic<bool>* stop) {
+  options.Validate();
+  constexpr int64_t kSliceNs = 100'000'000;
+  ReplayResult result;
+  if (recording.frames.empty()) return result;
+  const uint64_t frame0 = recording.frames.front().frame_number;
+  const long double ns_per_frame = 1e9L / static_cast<long double>(recording.frame_rate_hz) /
+                                   static_cast<long double>(options.speed);
+  const int64_t start_ns = clock.now_ns();
+  for (const CsvFrame& frame : recording.frames) {
+    if (stop != nullptr && stop->load()) {
+      result.stopped = true;
+      break;
+    }
+    if (!options.as_fast_as_possible) {
+      const int64_t due_ns =
+          start_ns + static_cast<int64_t>(std::llround(static_cast<long double>(frame.frame_number - frame0) * ns_per_frame));
+      for (int64_t now = clock.now_ns(); now < due_ns; now = clock.now_ns()) {
+        if (stop != nullptr && stop->load()) break;
+        clock.sleep_until(std::min(due_ns, now + kSliceNs));
+      }
+      if (stop != nullptr && stop->load()) {
+        result.stopped = true;
+        break;
+      }
+      result.max_lateness_ns = std::max(result.max_lateness_ns, clock.now_ns() - due_ns);
+    }
+    on_frame(frame);
+    ++result.frames_played;
+  }
+  return result;
+}
+
+}  // namespace swarm::vicon

@@ -1,0 +1,78 @@
+#include "vicon_bridge/udp_receiver.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+namespace swarm::vicon {
+namespace {
+
+void SendTo(int port, const std::vector<uint8_t>& bytes) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<uint16_t>(port));
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
+            static_cast<ssize_t>(bytes.size()));
+  ::close(fd);
+}
+
+TEST(UdpReceiver, ReceivesWithKernelTimestamp) {
+  UdpReceiverOptions options;
+  options.bind_address = "127.0.0.1";
+  options.port = 0;
+  UdpReceiver rx(options);
+  ASSERT_GT(rx.port(), 0);
+  const int64_t before = RealtimeNowNs();
+  SendTo(rx.port(), {1, 2, 3, 4, 5, 6});
+  std::vector<uint8_t> got;
+  int64_t recv_ns = 0;
+  ASSERT_TRUE(rx.Receive(got, recv_ns, 2000));
+  EXPECT_EQ(got, (std::vector<uint8_t>{1, 2, 3, 4, 5, 6}));
+  EXPECT_GE(recv_ns, before);
+  EXPECT_LE(recv_ns, RealtimeNowNs());
+}
+
+TEST(UdpReceiver, EmptyDatagramAndTimeout) {
+  UdpReceiverOptions options;
+  options.bind_address = "127.0.0.1";
+  options.port = 0;
+  UdpReceiver rx(options);
+  std::vector<uint8_t> got{9};
+  int64_t recv_ns = 0;
+  EXPECT_FALSE(rx.Receive(got, recv_ns, 10));
+  SendTo(rx.port(), {});
+  ASSERT_TRUE(rx.Receive(got, recv_ns, 2000));
+  EXPECT_TRUE(got.empty());
+}
+
+TEST(UdpReceiver, BadOptionsNameTheFlag) {
+  UdpReceiverOptions options;
+  options.bind_address = "not-an-ip";
+  try {
+    UdpReceiver rx(options);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--bind"), std::string::npos);
+  }
+  options.bind_address = "0.0.0.0";
+  options.port = 70000;
+  EXPECT_THROW(UdpReceiver rx(options), std::invalid_argument);
+}
+
+TEST(UdpReceiver, PortInUseIsARuntimeError) {
+  UdpReceiverOptions options;
+  options.bind_address = "127.0.0.1";
+  options.port = 0;
+  UdpReceiver first(options);
+  options.port = first.port();
+  EXPECT_THROW(UdpReceiver second(options), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace swarm::vicon
