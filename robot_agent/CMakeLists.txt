@@ -1,1 +1,37 @@
-# robot_agent: see README.md
+# robot_agent: see README.md.
+#
+# swarm_controller: the thesis controller, a pure library (no I/O), linked by
+# robot_agent and sim_agents. Depends only on idl/wire_types.h.
+add_library(swarm_controller STATIC
+  controller/collision_memory.cpp
+  controller/controller.cpp
+  controller/event_text.cpp
+  controller/ir_debouncer.cpp
+  controller/odometry.cpp
+  controller/params.cpp
+  controller/random_walk.cpp
+  controller/repel.cpp
+)
+target_compile_options(swarm_controller PRIVATE ${SWARM_WARNINGS})
+target_include_directories(swarm_controller PUBLIC ${PROJECT_SOURCE_DIR})
+
+# One gtest binary for the whole folder. Other engineers append their test
+# sources to ROBOT_AGENT_TEST_SOURCES (and libraries to ROBOT_AGENT_TEST_LIBS).
+set(ROBOT_AGENT_TEST_SOURCES
+  controller/collision_memory_test.cpp
+  controller/controller_test.cpp
+  controller/golden_trace_test.cpp
+  controller/ir_debouncer_test.cpp
+  controller/odometry_test.cpp
+  controller/params_test.cpp
+  controller/random_walk_test.cpp
+  controller/repel_test.cpp
+)
+set(ROBOT_AGENT_TEST_LIBS swarm_controller)
+
+swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS})
+if(TARGET robot_agent_test)
+  target_compile_definitions(robot_agent_test PRIVATE
+    ROBOT_AGENT_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/controller/testdata")
+endif()
+

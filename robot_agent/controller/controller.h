@@ -18,6 +18,10 @@
 #include <vector>
 
 #include "idl/wire_types.h"
+#include "robot_agent/controller/collision_memory.h"
+#include "robot_agent/controller/ir_debouncer.h"
+#include "robot_agent/controller/odometry.h"
+#include "robot_agent/controller/rng.h"
 
 namespace swarm::controller {
 
@@ -61,38 +65,75 @@ struct Event {
 
 struct StepOutput {
   WheelCommand command;
-  std::vector<Event> events;
+  std::vector<Event> events;       // in the order they happened this tick
   wire::Pose2D pose_odom;          // dead-reckoned pose after this tick
-  wire::FsmState state = wire::FsmState::kChooseAngle;
+  wire::FsmState state = wire::FsmState::kChooseAngle;  // state the command belongs to
 };
 
-// A remembered collision point (thesis §3.3).
-struct MemoryPoint {
-  double x_m = 0.0;  // odom frame
-  double y_m = 0.0;
-  wire::ObstacleKind kind = wire::ObstacleKind::kUnknown;
-  bool escaped = false;          // robot has left the impact range once
-  int64_t countdown_ticks = -1;  // ticks left before forgetting; -1 = not counting / never (boundary)
-};
+// Tick length: the thesis's 10 ms control loop.
+inline constexpr int64_t kTickNs = 10'000'000;
+inline constexpr double kTickS = 0.01;
 
+// The thesis FSM (Figures 3-1, 3-4, 3-7). The instantaneous states
+// (choose angle, choose step) are passed through within a Step, so every
+// tick's command moves, turns or waits:
+//   kTurning       1.b  random turn, turn_rate per tick (dead band: no turn)
+//   kMoving        2.b  random step at speed_m_s, IR on, banned area checked
+//   kDebounce      3.a  still moving while a detection is being confirmed
+//   kFaceObstacle  3.b  turning to face it (Table 3-1)
+//   kCameraWait    3.b  stopped; camera requested, answer awaited up to
+//                       camera_timeout_ticks, then "unknown" = robot
+//   kRepelTurn     3.b/5.a  turning to the repel angle (or Braitenberg)
+//   kRepelMove     3.c/5.b  moving the impact range, IR and banned area on
+// Wheel commands: forward = speed_m_s on both wheels; a turn in place =
+// -/+ turn_rate_rad_s * axle_m / 2 (left / right wheel for a left turn), so
+// the yaw rate is exactly turn_rate_rad_s.
 class Controller {
  public:
   // Throws std::invalid_argument if params are invalid (see Validate).
   Controller(const Params& params, uint64_t seed);
 
+  // One 10 ms tick: `frame` is what the body sensed since the previous
+  // command; the output command is to be applied for the next tick. In time
+  // odometry the returned pose already includes that command's motion (the
+  // thesis's "as commanded"); in encoder odometry it is the pose measured by
+  // this frame's step counters. Throws std::runtime_error if encoder
+  // odometry is selected and the frame carries no step counters.
   StepOutput Step(const SensorFrame& frame);
 
-  const Params& params() const;
-  const std::vector<MemoryPoint>& memory() const;
-  uint64_t tick() const;
-  double odom_distance_m() const;  // path length integrated by the odometry
-  wire::Pose2D pose_odom() const;
-  wire::FsmState state() const;
-  // ... implementation-defined private members
-};
+  const Params& params() const { return params_; }
+  const std::vector<MemoryPoint>& memory() const { return memory_.points(); }
+  const CollisionMemory& collision_memory() const { return memory_; }
+  uint64_t tick() const { return tick_; }                           // Steps done
+  double odom_distance_m() const { return odometry_.distance_m(); }  // path length integrated by the odometry
+  wire::Pose2D pose_odom() const { return odometry_.pose(); }
+  wire::FsmState state() const { return state_; }
 
-// Tick length: the thesis's 10 ms control loop.
-inline constexpr int64_t kTickNs = 10'000'000;
+ private:
+  struct Tick;  // the per-tick scratch of Step()
+  WheelCommand Decide(const SensorFrame& frame, Tick& tick);
+  void StartTurn(double angle_rad, wire::FsmState turn_state);
+  void StartMove(double distance_m, bool repel);
+  void ClassifyAndRepel(wire::CameraClass camera, Tick& tick);
+  WheelCommand Forward() const;
+  WheelCommand TurnCommand() const;
+
+  Params params_;
+  Rng rng_;
+  Odometry odometry_;
+  CollisionMemory memory_;
+  IrDebouncer debouncer_;
+  uint64_t tick_ = 0;
+  wire::FsmState state_ = wire::FsmState::kChooseAngle;
+  int64_t ticks_left_ = 0;      // of the current turn or move
+  int turn_direction_ = 0;      // +1 left (CCW), -1 right
+  bool move_is_repel_ = false;  // the current move is a repel move (3.c / 5.b)
+  int sensor_ = -1;             // confirmed sensor of the obstacle being handled
+  int64_t camera_wait_ticks_ = 0;
+  bool braitenberg_active_ = false;  // the repel turn is driven by the IR (kBraitenberg)
+  int64_t braitenberg_ticks_ = 0;
+  double braitenberg_turned_rad_ = 0.0;
+};
 
 // Per-robot seed from the trial seed and the robot id (stable across runs,
 // platforms and vendors), so every agent derives the same one.

@@ -1,0 +1,68 @@
+// The memory of collision points (thesis §3.3, state 4): what makes a robot
+// territorial. Positions are in the robot's odometry frame.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "idl/wire_types.h"
+
+namespace swarm::controller {
+
+// A remembered collision point.
+struct MemoryPoint {
+  double x_m = 0.0;  // odom frame
+  double y_m = 0.0;
+  wire::ObstacleKind kind = wire::ObstacleKind::kUnknown;  // kRobot or kBoundary
+  bool escaped = false;          // the robot has left the point's range once
+  int64_t countdown_ticks = -1;  // robot points after escape: ticks left; -1 = not counting (boundary: never)
+  bool operator==(const MemoryPoint&) const = default;
+};
+
+// What happened to a point during Update().
+struct MemoryChange {
+  enum class Kind { kEscaped, kForgotten } kind;
+  MemoryPoint point;  // the point as it was when it changed
+};
+
+// A remembered point the robot has walked back into (state 5.a).
+struct BannedHit {
+  size_t index = 0;           // into points()
+  double bearing_rad = 0.0;   // of the point relative to the heading, (-pi/2, pi/2), CCW +
+  double distance_m = 0.0;    // robot centre to point
+};
+
+class CollisionMemory {
+ public:
+  // range_m: the impact range plus the robot radius. It is the one radius of
+  // the memory: de-duplication, escape and the banned area all use it.
+  // memory_ticks: how long a robot point lives after its escape.
+  CollisionMemory(double range_m, int64_t memory_ticks)
+      : range_m_(range_m), memory_ticks_(memory_ticks) {}
+
+  // Stores a new point unless one of the same kind lies within the range
+  // (distance < range). Returns true if stored.
+  bool Add(double x_m, double y_m, wire::ObstacleKind kind);
+
+  // One tick at the robot's pose: a point the robot is now out of range of
+  // (distance > range) is marked escaped; a robot point starts its countdown
+  // then, and is forgotten on the tick the countdown reaches 0, that is
+  // exactly memory_ticks ticks after the escape. Boundary points never expire.
+  std::vector<MemoryChange> Update(double x_m, double y_m);
+
+  // The first escaped point within the range (distance <= range) and strictly
+  // within 90 deg of the heading; robot points only unless include_boundary.
+  std::optional<BannedHit> FindBanned(const wire::Pose2D& pose_odom, bool include_boundary) const;
+
+  const std::vector<MemoryPoint>& points() const { return points_; }
+  double range_m() const { return range_m_; }
+  uint16_t Count(wire::ObstacleKind kind) const;
+
+ private:
+  double range_m_;
+  int64_t memory_ticks_;
+  std::vector<MemoryPoint> points_;
+};
+
+}  // namespace swarm::controller

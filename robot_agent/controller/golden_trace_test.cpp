@@ -1,0 +1,2 @@
+// placeholder until the replay body lands
+#include <gtest/gtest.h>

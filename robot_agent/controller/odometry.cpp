@@ -1,0 +1,48 @@
+#include "robot_agent/controller/odometry.h"
+
+#include <cmath>
+
+#include "robot_agent/controller/angles.h"
+
+namespace swarm::controller {
+
+void Odometry::IntegrateCommand(double left_m_s, double right_m_s, double dt_s) {
+  Advance((left_m_s + right_m_s) / 2.0 * dt_s, (right_m_s - left_m_s) / axle_m_ * dt_s);
+}
+
+void Odometry::IntegrateSteps(const std::array<int32_t, 2>& steps) {
+  if (!last_steps_) {
+    last_steps_ = steps;
+    return;
+  }
+  // Difference modulo 2^32, as a signed value: counters may wrap.
+  auto delta = [](int32_t now, int32_t before) {
+    return static_cast<int32_t>(static_cast<uint32_t>(now) - static_cast<uint32_t>(before));
+  };
+  const double m_per_step = 2.0 * kPi * wheel_radius_m_ / static_cast<double>(steps_per_rev_);
+  const double left_m = delta(steps[0], (*last_steps_)[0]) * m_per_step;
+  const double right_m = delta(steps[1], (*last_steps_)[1]) * m_per_step;
+  last_steps_ = steps;
+  Advance((left_m + right_m) / 2.0, (right_m - left_m) / axle_m_);
+}
+
+void Odometry::Advance(double ds_m, double dyaw_rad) {
+  // Arc integration: exact for constant wheel speeds over the interval. For a
+  // straight move (dyaw = 0) or a turn in place (ds = 0) it reduces to the
+  // thesis's "add cos/sin of the heading" and "add 1 deg".
+  double dx, dy;
+  if (std::abs(dyaw_rad) < 1e-12) {
+    dx = ds_m * std::cos(pose_.yaw_rad);
+    dy = ds_m * std::sin(pose_.yaw_rad);
+  } else {
+    const double radius = ds_m / dyaw_rad;
+    dx = radius * (std::sin(pose_.yaw_rad + dyaw_rad) - std::sin(pose_.yaw_rad));
+    dy = -radius * (std::cos(pose_.yaw_rad + dyaw_rad) - std::cos(pose_.yaw_rad));
+  }
+  pose_.x_m += dx;
+  pose_.y_m += dy;
+  pose_.yaw_rad = WrapToPi(pose_.yaw_rad + dyaw_rad);
+  distance_m_ += std::abs(ds_m);
+}
+
+}  // namespace swarm::controller

@@ -1,0 +1,47 @@
+// Dead reckoning in the robot's own frame (thesis §3.3 state 4): origin and
+// zero heading where the robot stood at the start; x forward, y left, yaw
+// counter-clockwise, wrapped to [-pi, pi).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "idl/wire_types.h"
+
+namespace swarm::controller {
+
+class Odometry {
+ public:
+  // axle_m: wheel separation. Encoder mode also needs the wheel radius and
+  // the steps per wheel revolution.
+  Odometry(double axle_m, double wheel_radius_m, uint32_t steps_per_rev)
+      : axle_m_(axle_m), wheel_radius_m_(wheel_radius_m), steps_per_rev_(steps_per_rev) {}
+
+  // Time-based (the thesis's): the robot is assumed to do exactly what it was
+  // told for dt_s. Forward v = (l + r) / 2, yaw rate w = (r - l) / axle, on a
+  // circular arc; so a forward command of 0.1 m/s for 10 ms adds exactly 1 mm
+  // along the heading and a turn at +/- turn_rate * axle / 2 adds exactly
+  // turn_rate * dt to the yaw.
+  void IntegrateCommand(double left_m_s, double right_m_s, double dt_s);
+
+  // Encoder-based: cumulative step counters {left, right}. The first call
+  // only takes the reference; later calls integrate the difference (int32
+  // wrap-around is handled).
+  void IntegrateSteps(const std::array<int32_t, 2>& steps);
+
+  const wire::Pose2D& pose() const { return pose_; }
+  double distance_m() const { return distance_m_; }  // path length, sum of |ds|
+
+ private:
+  void Advance(double ds_m, double dyaw_rad);
+
+  double axle_m_;
+  double wheel_radius_m_;
+  uint32_t steps_per_rev_;
+  wire::Pose2D pose_;
+  double distance_m_ = 0.0;
+  std::optional<std::array<int32_t, 2>> last_steps_;
+};
+
+}  // namespace swarm::controller

@@ -1,0 +1,55 @@
+// Turning to face an obstacle and the repel methods (thesis §3.2 state 3.b,
+// §3.3 state 5.a, appendix 8.1 repelgeneral). Angles are turns relative to the
+// current heading, rad, counter-clockwise (left) positive.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "idl/wire_types.h"
+#include "robot_agent/controller/rng.h"
+
+namespace swarm::controller {
+
+// Table 3-1: the turn that faces the obstacle seen by `sensor` (0: 0, 1: right
+// 60 deg, 2: right 90, 5: left 90, 6: left 60, 7: 0). Back sensors 3 and 4
+// (never detections) give 0.
+double FaceTurnRad(int sensor);
+
+// Heading-concerning repel (thesis Figure 2-2, beta = pi - 2 alpha): alpha is
+// the obstacle's bearing relative to the travel heading, |alpha| <= pi/2. The
+// returned turn reflects the heading off the obstacle like a ball off a wall:
+// an obstacle on the left (alpha > 0) turns the robot right by pi - 2 alpha,
+// one on the right turns it left by pi - 2|alpha|; dead ahead turns left by pi.
+// The smaller |alpha|, the larger the turn; after it the obstacle lies at
+// pi - |alpha| >= pi/2 from the new heading, so it is behind the robot.
+double HeadingConcerningTurnRad(double alpha_rad);
+
+// Appendix 8.1 repelgeneral(): fixed turn per sensor, applied after facing
+// (0: -90, 1: -120, 2: -90, 5: +90, 6: +120, 7: +90 deg).
+double SensorTableTurnRad(int sensor);
+
+// The turn of an obstacle repel, chosen after the robot has turned to face
+// the obstacle (so "opposite the obstacle" is a turn of pi). `sensor` is the
+// confirmed sensor, whose face turn gives the obstacle's bearing relative to
+// the travel heading. Result wrapped to [-pi, pi). Not for kBraitenberg,
+// which has no planned angle (see BraitenbergWheels).
+//   kTurnBack:    pi + U(-jitter, +jitter)
+//   kRandomRange: pi + U(-width/2, +width/2)
+//   kHeading:     HeadingConcerningTurnRad(face) - face
+//   kSensorTable: SensorTableTurnRad(sensor)
+double ObstacleRepelTurnRad(const wire::ControllerParams& params, int sensor, Rng& rng);
+
+// Braitenberg repel (thesis Figure 2-3; weights of appendix 8.1's
+// avoid_weightleft/right): wheel speeds, m/s, from the weighted raw IR values,
+// each clamped to +/- max_wheel_m_s. Obstacles on the right (sensors 0-2)
+// drive the left wheel back and the right wheel forward: the robot turns
+// left, away. When the weighted sum cancels (an obstacle dead ahead) it turns
+// left in place at max_wheel_m_s.
+struct WheelSpeeds {
+  double left_m_s = 0.0;
+  double right_m_s = 0.0;
+};
+WheelSpeeds BraitenbergWheels(const std::array<uint16_t, 8>& ir, double gain, double max_wheel_m_s);
+
+}  // namespace swarm::controller
