@@ -26,23 +26,25 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/CMakeLists.txt)
   add_subdirectory(dashboard)
 endif()
 
-#add_library(swarm_log
-#  log/sqlite_db.cpp
-#  log/log_writer.cpp
-#  log/log_reader.cpp
-#  x
-#)
-#target_compile_options(swarm_log PRIVATE ${SWARM_WARNINGS})
-#target_link_libraries(swarm_log PUBLIC swarm_spec SQLite::SQLite3 Threads::Threads)
+add_library(swarm_log
+  log/sqlite_db.cpp
+  log/log_writer.cpp
+  log/log_reader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/log/schema_sql.cpp
+)
+target_compile_options(swarm_log PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm_log PUBLIC swarm_spec SQLite::SQLite3 Threads::Threads PRIVATE spdlog::spdlog)
 
 # --- tests ---------------------------------------------------------------------
 swarm_add_test(ground_station_test
   SOURCES
     spec/spec_loader_test.cpp
     spec/controller_params_io_test.cpp
-  LIBS swarm_spec
+    log/log_writer_test.cpp
+    log/log_reader_test.cpp
+  LIBS swarm_spec swarm_log
   LABELS ground_station
 )
 if(TARGET ground_station_test)
-  target_compile_definitions(ground_station_test PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(ground_station_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
 endif()

@@ -46,6 +46,16 @@ CREATE TABLE IF NOT EXISTS trial (
   stop_reason   TEXT                   -- 'duration' | 'coverage' | 'interrupted' | 'agent_lost' | 'error' | 'external'
 );
 
+-- The arena polygon, mocap frame: polygon 0 is the outer boundary
+-- (counter-clockwise), 1.. are inner obstacles; vertices in order.
+CREATE TABLE IF NOT EXISTS arena (
+  id      INTEGER PRIMARY KEY,
+  polygon INTEGER NOT NULL,
+  vertex  INTEGER NOT NULL,
+  x_m     REAL NOT NULL,
+  y_m     REAL NOT NULL
+);
+
 -- Controller parameters of the trial, one row per field of
 -- swarm::msg::ControllerParams (SI units, names as in the IDL).
 CREATE TABLE IF NOT EXISTS trial_params (

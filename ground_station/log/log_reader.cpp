@@ -1,0 +1,222 @@
+#include "ground_station/log/log_reader.h"
+
+#include <filesystem>
+
+#include "ground_station/log/log_writer.h"
+#include "ground_station/spec/controller_params_io.h"
+
+namespace swarm::log {
+
+namespace {
+
+const char* const kTables[] = {"trial",  "arena",    "trial_params", "agents",    "status",  "telemetry",
+                               "mocap",  "events",   "commands",     "coverage",  "alignment", "metrics",
+                               "recorder_stats"};
+
+}  // namespace
+
+LogReader::LogReader(const std::string& path) : db_([&] {
+  // SQLite would create an empty file for a missing path only in write mode;
+  // read-only fails with a vaguer message, so check first.
+  if (!std::filesystem::exists(path)) throw LogError("no log at '" + path + "'");
+  return path;
+}(), Database::Mode::kReadOnly) {
+  try {
+    schema_version_ = db_.UserVersion();
+  } catch (const LogError& e) {
+    throw LogError("'" + path + "' is not a trial log: " + e.what());
+  }
+  if (schema_version_ < 1) throw LogError("'" + path + "' is not a trial log (user_version 0)");
+  truth_ = db_.Prepare(
+      "SELECT id,subject,frame,t_ns,recv_ns,x_m,y_m,z_m,yaw_rad,occluded FROM mocap WHERE id>? ORDER BY id LIMIT ?");
+  odom_ = db_.Prepare(
+      "SELECT id,robot_id,seq,t_ns,recv_ns,x_m,y_m,yaw_rad,fsm_state,odom_distance_m FROM telemetry "
+      "WHERE id>? ORDER BY id LIMIT ?");
+  events_ = db_.Prepare(
+      "SELECT id,robot_id,seq,t_ns,recv_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,obstacle_kind,camera_class,"
+      "sensor,angle_rad,detail FROM events WHERE id>? ORDER BY id LIMIT ?");
+}
+
+LogReader::~LogReader() = default;
+
+std::optional<TrialRow> LogReader::Trial() {
+  Statement q = db_.Prepare(
+      "SELECT trial_id,spec_path,spec_text,params_json,seed,dds_vendor,domain_id,sim_speed,duration_s,stop_coverage,"
+      "x_min_m,y_min_m,x_max_m,y_max_m,created_ns,start_ns,stop_ns,stop_reason FROM trial ORDER BY id LIMIT 1");
+  if (!q.Step()) return std::nullopt;
+  TrialRow t;
+  t.trial_id = q.ColumnText(0);
+  t.spec_path = q.ColumnText(1);
+  t.spec_text = q.ColumnText(2);
+  t.params_json = q.ColumnText(3);
+  t.seed = q.ColumnInt(4);
+  t.dds_vendor = q.ColumnText(5);
+  t.domain_id = static_cast<int>(q.ColumnInt(6));
+  if (!q.ColumnIsNull(7)) t.sim_speed = q.ColumnDouble(7);
+  t.duration_s = q.ColumnDouble(8);
+  if (!q.ColumnIsNull(9)) t.stop_coverage = q.ColumnDouble(9);
+  t.x_min_m = q.ColumnDouble(10);
+  t.y_min_m = q.ColumnDouble(11);
+  t.x_max_m = q.ColumnDouble(12);
+  t.y_max_m = q.ColumnDouble(13);
+  t.created_ns = q.ColumnInt(14);
+  if (!q.ColumnIsNull(15)) t.start_ns = q.ColumnInt(15);
+  if (!q.ColumnIsNull(16)) t.stop_ns = q.ColumnInt(16);
+  t.stop_reason = q.ColumnText(17);
+  return t;
+}
+
+analysis::ArenaPolygon LogReader::Arena() {
+  analysis::ArenaPolygon arena;
+  Statement q = db_.Prepare("SELECT polygon,x_m,y_m FROM arena ORDER BY polygon,vertex");
+  while (q.Step()) {
+    const int64_t polygon = q.ColumnInt(0);
+    const analysis::Point2 p{q.ColumnDouble(1), q.ColumnDouble(2)};
+    if (polygon == 0) {
+      arena.vertices.push_back(p);
+    } else {
+      if (static_cast<int64_t>(arena.holes.size()) < polygon) arena.holes.resize(polygon);
+      arena.holes[polygon - 1].push_back(p);
+    }
+  }
+  return arena;
+}
+
+std::vector<AgentRow> LogReader::Agents() {
+  std::vector<AgentRow> out;
+  Statement q = db_.Prepare(
+      "SELECT robot_id,kind,dds_vendor,mocap_subject,slot,state,host,first_seen_ns,last_seen_ns FROM agents ORDER BY "
+      "robot_id");
+  while (q.Step()) {
+    AgentRow a;
+    a.info.robot_id = q.ColumnText(0);
+    // An agent never seen but in the spec was meant to be simulated or real:
+    // 'SIM' unless the slot said real.
+    const std::string kind = q.ColumnText(1);
+    a.slot = q.ColumnText(4);
+    a.info.kind = kind == "REAL" || (kind.empty() && a.slot == "real") ? wire::AgentKind::kReal : wire::AgentKind::kSim;
+    a.info.dds_vendor = q.ColumnText(2);
+    a.info.mocap_subject = q.ColumnText(3);
+    a.state = q.ColumnText(5);
+    a.host = q.ColumnText(6);
+    a.first_seen_ns = q.ColumnInt(7);
+    a.last_seen_ns = q.ColumnInt(8);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+Page<analysis::TruthSample> LogReader::TruthSince(int64_t after_id, int64_t limit) {
+  Page<analysis::TruthSample> page;
+  page.last_id = after_id;
+  Statement& q = truth_;
+  q.BindInt(1, after_id);
+  q.BindInt(2, limit);
+  while (q.Step()) {
+    analysis::TruthSample s;
+    page.last_id = q.ColumnInt(0);
+    s.subject = q.ColumnText(1);
+    s.frame = static_cast<uint64_t>(q.ColumnInt(2));
+    s.t_ns = q.ColumnInt(3);
+    s.recv_ns = q.ColumnInt(4);
+    s.x_m = q.ColumnDouble(5);
+    s.y_m = q.ColumnDouble(6);
+    s.z_m = q.ColumnDouble(7);
+    s.yaw_rad = q.ColumnDouble(8);
+    s.occluded = q.ColumnInt(9) != 0;
+    page.rows.push_back(std::move(s));
+  }
+  q.Reset();
+  return page;
+}
+
+Page<analysis::OdomSample> LogReader::OdomSince(int64_t after_id, int64_t limit) {
+  Page<analysis::OdomSample> page;
+  page.last_id = after_id;
+  Statement& q = odom_;
+  q.BindInt(1, after_id);
+  q.BindInt(2, limit);
+  while (q.Step()) {
+    analysis::OdomSample s;
+    page.last_id = q.ColumnInt(0);
+    s.robot_id = q.ColumnText(1);
+    s.seq = static_cast<uint32_t>(q.ColumnInt(2));
+    s.t_ns = q.ColumnInt(3);
+    s.recv_ns = q.ColumnInt(4);
+    s.x_m = q.ColumnDouble(5);
+    s.y_m = q.ColumnDouble(6);
+    s.yaw_rad = q.ColumnDouble(7);
+    spec::ParseFsmState(q.ColumnText(8), &s.fsm_state);
+    s.odom_distance_m = q.ColumnDouble(9);
+    page.rows.push_back(std::move(s));
+  }
+  q.Reset();
+  return page;
+}
+
+Page<analysis::EventSample> LogReader::EventsSince(int64_t after_id, int64_t limit) {
+  Page<analysis::EventSample> page;
+  page.last_id = after_id;
+  Statement& q = events_;
+  q.BindInt(1, after_id);
+  q.BindInt(2, limit);
+  while (q.Step()) {
+    analysis::EventSample s;
+    page.last_id = q.ColumnInt(0);
+    s.robot_id = q.ColumnText(1);
+    s.seq = static_cast<uint32_t>(q.ColumnInt(2));
+    s.t_ns = q.ColumnInt(3);
+    s.recv_ns = q.ColumnInt(4);
+    spec::ParseEventKind(q.ColumnText(5), &s.kind);
+    s.x_m = q.ColumnDouble(6);
+    s.y_m = q.ColumnDouble(7);
+    s.yaw_rad = q.ColumnDouble(8);
+    s.point_x_m = q.ColumnDouble(9);
+    s.point_y_m = q.ColumnDouble(10);
+    spec::ParseObstacleKind(q.ColumnText(11), &s.obstacle_kind);
+    spec::ParseCameraClass(q.ColumnText(12), &s.camera_class);
+    s.sensor = static_cast<int16_t>(q.ColumnIsNull(13) ? -1 : q.ColumnInt(13));
+    s.angle_rad = q.ColumnDouble(14);
+    s.detail = q.ColumnText(15);
+    page.rows.push_back(std::move(s));
+  }
+  q.Reset();
+  return page;
+}
+
+std::vector<CoveragePoint> LogReader::Coverage(const std::string& source) {
+  std::vector<CoveragePoint> out;
+  Statement q = db_.Prepare("SELECT t_s,coverage FROM coverage WHERE source=? ORDER BY id");
+  q.BindText(1, source);
+  while (q.Step()) out.push_back({q.ColumnDouble(0), q.ColumnDouble(1)});
+  return out;
+}
+
+analysis::TrialData LogReader::ReadTrialData() {
+  analysis::TrialData data;
+  // One read transaction: every table from the same snapshot.
+  db_.Exec("BEGIN");
+  try {
+    data.arena = Arena();
+    for (AgentRow& a : Agents()) data.agents.push_back(std::move(a.info));
+    data.truth = TruthSince(0).rows;
+    data.odom = OdomSince(0).rows;
+    data.events = EventsSince(0).rows;
+    if (const auto t = Trial(); t && t->start_ns) data.start_recv_ns = *t->start_ns;
+  } catch (...) {
+    db_.Exec("COMMIT");
+    throw;
+  }
+  db_.Exec("COMMIT");
+  return data;
+}
+
+int64_t LogReader::Count(const std::string& table) {
+  bool known = false;
+  for (const char* t : kTables) known = known || table == t;
+  if (!known) throw LogError("no table '" + table + "' in the log schema");
+  Statement q = db_.Prepare("SELECT COUNT(*) FROM " + table);
+  return q.Step() ? q.ColumnInt(0) : 0;
+}
+
+}  // namespace swarm::log

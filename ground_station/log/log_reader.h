@@ -1,0 +1,96 @@
+// Reads a trial log (schema.sql) through a read-only SQLite connection, safe
+// while a LogWriter in another process or thread is still writing: each call
+// sees the rows committed when it started. Rows map to the analysis input
+// structs of ground_station/analysis/samples.h.
+//
+// Live readers (the dashboard, `swarm-gs report` on a growing log) poll with
+// the Read*Since methods: every table's `id` only grows, so "rows after the
+// last id I saw" never misses or repeats a row.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ground_station/analysis/samples.h"
+#include "ground_station/log/sqlite_db.h"
+
+namespace swarm::log {
+
+// The `trial` row.
+struct TrialRow {
+  std::string trial_id;
+  std::string spec_path;
+  std::string spec_text;
+  std::string params_json;
+  int64_t seed = 0;
+  std::string dds_vendor;
+  int domain_id = 0;
+  std::optional<double> sim_speed;
+  double duration_s = 0.0;
+  std::optional<double> stop_coverage;
+  double x_min_m = 0, y_min_m = 0, x_max_m = 0, y_max_m = 0;  // arena bounding box, mocap frame
+  int64_t created_ns = 0;
+  std::optional<int64_t> start_ns;  // recorder clock
+  std::optional<int64_t> stop_ns;   // missing after a crash or while running
+  std::string stop_reason;
+};
+
+// One `agents` row with the recorder's bookkeeping.
+struct AgentRow {
+  analysis::AgentInfo info;
+  std::string slot;   // 'real' | 'sim' | 'auto' | '' (not in the spec)
+  std::string state;  // last state, 'LOST' after a liveliness loss, '' never seen
+  std::string host;
+  int64_t first_seen_ns = 0;
+  int64_t last_seen_ns = 0;
+};
+
+struct CoveragePoint {
+  double t_s = 0.0;
+  double coverage = 0.0;
+};
+
+// A page of rows read after some id.
+template <typename T>
+struct Page {
+  std::vector<T> rows;
+  int64_t last_id = 0;  // id of the last row returned (or the `after_id` given when none)
+};
+
+class LogReader {
+ public:
+  // Opens read-only. Throws LogError if the file is missing, not SQLite, or
+  // its schema version is not one this reader knows (>= 1).
+  explicit LogReader(const std::string& path);
+  ~LogReader();
+  LogReader(const LogReader&) = delete;
+  LogReader& operator=(const LogReader&) = delete;
+
+  int64_t schema_version() const { return schema_version_; }
+
+  std::optional<TrialRow> Trial();
+  analysis::ArenaPolygon Arena();  // from the arena table; empty if no trial row yet
+  std::vector<AgentRow> Agents();
+
+  // Rows with id > after_id in id order, at most `limit`.
+  Page<analysis::TruthSample> TruthSince(int64_t after_id, int64_t limit = 1 << 30);
+  Page<analysis::OdomSample> OdomSince(int64_t after_id, int64_t limit = 1 << 30);
+  Page<analysis::EventSample> EventsSince(int64_t after_id, int64_t limit = 1 << 30);
+  std::vector<CoveragePoint> Coverage(const std::string& source);
+
+  // Everything the analysis needs, as one consistent snapshot.
+  analysis::TrialData ReadTrialData();
+
+  // Row count of a table of the schema (for tools and tests).
+  int64_t Count(const std::string& table);
+
+ private:
+  Database db_;
+  int64_t schema_version_ = 0;
+  Statement truth_, odom_, events_;
+};
+
+}  // namespace swarm::log

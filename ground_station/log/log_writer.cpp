@@ -1,0 +1,590 @@
+#include "ground_station/log/log_writer.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include <spdlog/spdlog.h>
+#include <sqlite3.h>
+
+#include "ground_station/log/sqlite_db.h"
+#include "ground_station/spec/controller_params_io.h"
+
+namespace swarm::log {
+
+namespace {
+
+int64_t SteadyNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+template <typename E>
+bool InRange(E v, E last) {
+  const auto i = static_cast<int32_t>(v);
+  return i >= 0 && i <= static_cast<int32_t>(last);
+}
+
+std::string ArenaJson(const spec::Arena& arena) {
+  auto poly = [](const std::vector<spec::Point2>& pts) {
+    std::string out = "[";
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (i) out += ',';
+      out += '[';
+      out += spec::JsonNumber(pts[i].x_m);
+      out += ',';
+      out += spec::JsonNumber(pts[i].y_m);
+      out += ']';
+    }
+    out += ']';
+    return out;
+  };
+  std::string out = "{\"outer\":";
+  out += poly(arena.outer);
+  out += ",\"holes\":[";
+  for (size_t i = 0; i < arena.obstacles.size(); ++i) {
+    if (i) out += ',';
+    out += poly(arena.obstacles[i]);
+  }
+  out += "]}";
+  return out;
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) {
+    if (!out.empty()) out += ',';
+    out += s;
+  }
+  return out;
+}
+
+// Heading about +z of a unit quaternion (mocap frame, x forward, z up).
+double YawOf(const wire::MocapPose& m) {
+  return std::atan2(2.0 * (m.qw * m.qz + m.qx * m.qy), 1.0 - 2.0 * (m.qy * m.qy + m.qz * m.qz));
+}
+
+}  // namespace
+
+TrialInfo TrialInfoFromSpec(const spec::TrialSpec& spec, const std::string& trial_id) {
+  TrialInfo info;
+  info.trial_id = trial_id;
+  info.spec_path = spec.source_path;
+  info.spec_text = spec.text;
+  info.params = spec.controller;
+  info.seed = spec.sim.seed;
+  info.dds_vendor = spec.dds.vendor;
+  info.domain_id = spec.dds.domain;
+  info.sim_speed = spec.sim.speed;
+  info.duration_s = spec.stop.duration_s;
+  info.stop_coverage = spec.stop.coverage;
+  info.arena = spec.arena;
+  return info;
+}
+
+// The SQLite side: one connection and its prepared statements, used only by
+// the writer thread.
+class LogWriter::Impl {
+ public:
+  explicit Impl(const std::string& path) : db_(path, Database::Mode::kReadWriteCreate) {
+    db_.Exec("PRAGMA journal_mode=WAL");
+    db_.Exec("PRAGMA synchronous=NORMAL");
+    const int64_t version = db_.UserVersion();
+    if (version > kSchemaVersion) {
+      throw LogError("log '" + path + "' has schema version " + std::to_string(version) +
+                     ", newer than this recorder's " + std::to_string(kSchemaVersion));
+    }
+    db_.Exec("BEGIN");
+    db_.Exec(kSchemaSql);
+    db_.Exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
+    db_.Exec("COMMIT");
+    telemetry_ = db_.Prepare(
+        "INSERT INTO telemetry(robot_id,trial_id,seq,t_ns,recv_ns,src_ns,x_m,y_m,yaw_rad,fsm_state,"
+        "ir0,ir1,ir2,ir3,ir4,ir5,ir6,ir7,wheel_left_m_s,wheel_right_m_s,memory_size,memory_robot,"
+        "memory_boundary,odom_distance_m,overruns,tick) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    mocap_ = db_.Prepare(
+        "INSERT INTO mocap(subject,frame,t_ns,recv_ns,src_ns,x_m,y_m,z_m,yaw_rad,occluded,qx,qy,qz,qw) "
+        "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    events_ = db_.Prepare(
+        "INSERT INTO events(robot_id,trial_id,seq,t_ns,recv_ns,src_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,"
+        "obstacle_kind,camera_class,sensor,angle_rad,memory_size,detail) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    status_ = db_.Prepare(
+        "INSERT INTO status(robot_id,kind,state,trial_id,dds_vendor,mocap_subject,host,t_ns,recv_ns,src_ns,overruns,"
+        "message) VALUES(?,?,?,?,?,?,?,?,?,?,?,?)");
+    agent_seen_ = db_.Prepare(
+        "INSERT INTO agents(robot_id,kind,dds_vendor,mocap_subject,host,state,t_ns,recv_ns,first_seen_ns,last_seen_ns) "
+        "VALUES(?1,?2,?3,NULLIF(?4,''),?5,?6,?7,?8,?8,?8) ON CONFLICT(robot_id) DO UPDATE SET kind=excluded.kind,"
+        "dds_vendor=excluded.dds_vendor,mocap_subject=COALESCE(agents.mocap_subject,excluded.mocap_subject),"
+        "host=excluded.host,state=excluded.state,t_ns=excluded.t_ns,recv_ns=excluded.recv_ns,"
+        "first_seen_ns=COALESCE(agents.first_seen_ns,excluded.recv_ns),last_seen_ns=excluded.recv_ns");
+    slot_ = db_.Prepare(
+        "INSERT INTO agents(robot_id,slot,mocap_subject) VALUES(?1,?2,?3) ON CONFLICT(robot_id) DO UPDATE SET "
+        "slot=excluded.slot,mocap_subject=excluded.mocap_subject");
+    lost_ = db_.Prepare(
+        "INSERT INTO agents(robot_id,state) VALUES(?,'LOST') ON CONFLICT(robot_id) DO UPDATE SET state='LOST'");
+    commands_ = db_.Prepare(
+        "INSERT INTO commands(trial_id,action,seq,t_ns,recv_ns,robot_ids,seed,duration_s,params_json) "
+        "VALUES(?,?,?,?,?,?,?,?,?)");
+    coverage_ = db_.Prepare("INSERT INTO coverage(source,t_s,coverage,recv_ns) VALUES(?,?,?,?)");
+    alignment_ = db_.Prepare(
+        "INSERT INTO alignment(robot_id,source,scale,extent_ratio_x,extent_ratio_y,ate_rmse_m,drift_per_m,pairs,"
+        "recv_ns) VALUES(?,?,?,?,?,?,?,?,?)");
+    metric_ = db_.Prepare("INSERT INTO metrics(name,robot_id,value,recv_ns) VALUES(?,NULLIF(?,''),?,?)");
+    stats_ = db_.Prepare(
+        "INSERT INTO recorder_stats(topic,received,written,malformed,recv_ns) VALUES(?1,?2,?3,?4,?5) "
+        "ON CONFLICT(topic) DO UPDATE SET received=excluded.received,written=excluded.written,"
+        "malformed=excluded.malformed,recv_ns=excluded.recv_ns");
+  }
+
+  Database& db() { return db_; }
+
+  // Each returns true when the row was written.
+  bool Insert(const Sample<wire::Telemetry>& s) {
+    const wire::Telemetry& m = s.msg;
+    if (m.robot_id.empty() || !Finite(m.pose.x_m) || !Finite(m.pose.y_m) || !Finite(m.pose.yaw_rad) ||
+        !InRange(m.fsm_state, wire::FsmState::kStopped)) {
+      return false;
+    }
+    Statement& q = telemetry_;
+    q.BindText(1, m.robot_id);
+    q.BindText(2, m.trial_id);
+    q.BindInt(3, m.seq);
+    q.BindInt(4, m.t_ns);
+    q.BindInt(5, s.times.recv_ns);
+    q.BindInt(6, s.times.src_ns);
+    q.BindDouble(7, m.pose.x_m);
+    q.BindDouble(8, m.pose.y_m);
+    q.BindDouble(9, m.pose.yaw_rad);
+    q.BindText(10, spec::FsmStateName(m.fsm_state));
+    for (int i = 0; i < 8; ++i) q.BindInt(11 + i, m.ir[i]);
+    q.BindDouble(19, m.wheel_left_m_s);
+    q.BindDouble(20, m.wheel_right_m_s);
+    q.BindInt(21, m.memory_size);
+    q.BindInt(22, m.memory_robot);
+    q.BindInt(23, m.memory_boundary);
+    q.BindDouble(24, m.odom_distance_m);
+    q.BindInt(25, m.overruns);
+    q.BindInt(26, static_cast<int64_t>(m.tick));
+    return Done(q);
+  }
+
+  bool Insert(const Sample<wire::MocapPose>& s) {
+    const wire::MocapPose& m = s.msg;
+    if (m.subject.empty()) return false;
+    const double qn = std::sqrt(m.qx * m.qx + m.qy * m.qy + m.qz * m.qz + m.qw * m.qw);
+    const bool pose_ok = Finite(m.x_m) && Finite(m.y_m) && Finite(m.z_m) && Finite(qn) && qn > 1e-6;
+    // A valid frame must carry a valid pose; an occluded one may carry anything
+    // (stored as 0 when not finite: the columns are NOT NULL).
+    if (!m.occluded && !pose_ok) return false;
+    auto v = [&](double x) { return pose_ok ? x : 0.0; };
+    Statement& q = mocap_;
+    q.BindText(1, m.subject);
+    q.BindInt(2, static_cast<int64_t>(m.frame));
+    q.BindInt(3, m.t_ns);
+    q.BindInt(4, s.times.recv_ns);
+    q.BindInt(5, s.times.src_ns);
+    q.BindDouble(6, v(m.x_m));
+    q.BindDouble(7, v(m.y_m));
+    q.BindDouble(8, v(m.z_m));
+    q.BindDouble(9, pose_ok ? YawOf(m) : 0.0);
+    q.BindInt(10, m.occluded ? 1 : 0);
+    q.BindDouble(11, v(m.qx));
+    q.BindDouble(12, v(m.qy));
+    q.BindDouble(13, v(m.qz));
+    q.BindDouble(14, pose_ok ? m.qw : 1.0);
+    return Done(q);
+  }
+
+  bool Insert(const Sample<wire::RobotEvent>& s) {
+    const wire::RobotEvent& m = s.msg;
+    if (m.robot_id.empty() || !InRange(m.kind, wire::EventKind::kFault) ||
+        !InRange(m.obstacle_kind, wire::ObstacleKind::kBoundary) || !InRange(m.camera_class, wire::CameraClass::kNeither) ||
+        !Finite(m.pose.x_m) || !Finite(m.pose.y_m) || !Finite(m.pose.yaw_rad)) {
+      return false;
+    }
+    Statement& q = events_;
+    q.BindText(1, m.robot_id);
+    q.BindText(2, m.trial_id);
+    q.BindInt(3, m.seq);
+    q.BindInt(4, m.t_ns);
+    q.BindInt(5, s.times.recv_ns);
+    q.BindInt(6, s.times.src_ns);
+    q.BindText(7, spec::EventKindName(m.kind));
+    q.BindDouble(8, m.pose.x_m);
+    q.BindDouble(9, m.pose.y_m);
+    q.BindDouble(10, m.pose.yaw_rad);
+    q.BindDouble(11, m.point_x_m);
+    q.BindDouble(12, m.point_y_m);
+    q.BindText(13, spec::ObstacleKindName(m.obstacle_kind));
+    q.BindText(14, spec::CameraClassName(m.camera_class));
+    q.BindInt(15, m.sensor);
+    q.BindDouble(16, m.angle_rad);
+    q.BindInt(17, m.memory_size);
+    q.BindText(18, m.detail);
+    return Done(q);
+  }
+
+  bool Insert(const Sample<wire::AgentStatus>& s) {
+    const wire::AgentStatus& m = s.msg;
+    if (m.robot_id.empty() || !InRange(m.kind, wire::AgentKind::kSim) || !InRange(m.state, wire::AgentState::kFault)) {
+      return false;
+    }
+    Statement& q = status_;
+    q.BindText(1, m.robot_id);
+    q.BindText(2, spec::AgentKindName(m.kind));
+    q.BindText(3, spec::AgentStateName(m.state));
+    q.BindText(4, m.trial_id);
+    q.BindText(5, m.dds_vendor);
+    q.BindText(6, m.mocap_subject);
+    q.BindText(7, m.host);
+    q.BindInt(8, m.t_ns);
+    q.BindInt(9, s.times.recv_ns);
+    q.BindInt(10, s.times.src_ns);
+    q.BindInt(11, m.overruns);
+    q.BindText(12, m.message);
+    if (!Done(q)) return false;
+    Statement& a = agent_seen_;
+    a.BindText(1, m.robot_id);
+    a.BindText(2, spec::AgentKindName(m.kind));
+    a.BindText(3, m.dds_vendor);
+    a.BindText(4, m.mocap_subject);
+    a.BindText(5, m.host);
+    a.BindText(6, spec::AgentStateName(m.state));
+    a.BindInt(7, m.t_ns);
+    a.BindInt(8, s.times.recv_ns);
+    return Done(a);
+  }
+
+  bool Insert(const Sample<wire::TrialCommand>& s) {
+    const wire::TrialCommand& m = s.msg;
+    if (m.trial_id.empty() || !InRange(m.action, wire::TrialAction::kAbort)) return false;
+    Statement& q = commands_;
+    const std::string ids = Join(m.robot_ids);
+    const std::string params = spec::ControllerParamsJson(m.params);
+    q.BindText(1, m.trial_id);
+    q.BindText(2, spec::TrialActionName(m.action));
+    q.BindInt(3, m.seq);
+    q.BindInt(4, m.t_ns);
+    q.BindInt(5, s.times.recv_ns);
+    q.BindText(6, ids);
+    q.BindInt(7, static_cast<int64_t>(m.seed));
+    q.BindDouble(8, m.duration_s);
+    q.BindText(9, params);
+    return Done(q);
+  }
+
+  bool Insert(const TrialRow& r) {
+    const TrialInfo& t = r.info;
+    Statement q = db_.Prepare(
+        "INSERT INTO trial(trial_id,spec_path,spec_text,params_json,seed,dds_vendor,domain_id,sim_speed,duration_s,"
+        "stop_coverage,arena_json,x_min_m,y_min_m,x_max_m,y_max_m,created_ns) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?) "
+        "ON CONFLICT(trial_id) DO NOTHING");
+    const std::string params = spec::ControllerParamsJson(t.params);
+    const std::string arena = ArenaJson(t.arena);
+    q.BindText(1, t.trial_id);
+    q.BindText(2, t.spec_path);
+    q.BindText(3, t.spec_text);
+    q.BindText(4, params);
+    q.BindInt(5, static_cast<int64_t>(t.seed));
+    q.BindText(6, t.dds_vendor);
+    q.BindInt(7, t.domain_id);
+    if (t.sim_speed >= 0) q.BindDouble(8, t.sim_speed);
+    q.BindDouble(9, t.duration_s);
+    if (t.stop_coverage > 0) q.BindDouble(10, t.stop_coverage);
+    q.BindText(11, arena);
+    q.BindDouble(12, t.arena.x_min_m);
+    q.BindDouble(13, t.arena.y_min_m);
+    q.BindDouble(14, t.arena.x_max_m);
+    q.BindDouble(15, t.arena.y_max_m);
+    q.BindInt(16, r.created_ns);
+    if (!Done(q)) return false;
+    Statement p = db_.Prepare("INSERT OR REPLACE INTO trial_params(name,value) VALUES(?,?)");
+    const auto fields = spec::ControllerParamsFields(t.params);
+    for (const auto& [name, value] : fields) {
+      p.BindText(1, name);
+      p.BindText(2, value);
+      Done(p);
+    }
+    db_.Exec("DELETE FROM arena");
+    Statement v = db_.Prepare("INSERT INTO arena(polygon,vertex,x_m,y_m) VALUES(?,?,?,?)");
+    auto put = [&](int polygon, const std::vector<spec::Point2>& pts) {
+      for (size_t i = 0; i < pts.size(); ++i) {
+        v.BindInt(1, polygon);
+        v.BindInt(2, static_cast<int64_t>(i));
+        v.BindDouble(3, pts[i].x_m);
+        v.BindDouble(4, pts[i].y_m);
+        Done(v);
+      }
+    };
+    put(0, t.arena.outer);
+    for (size_t i = 0; i < t.arena.obstacles.size(); ++i) put(static_cast<int>(i + 1), t.arena.obstacles[i]);
+    return true;
+  }
+
+  bool Insert(const StartRow& r) {
+    Statement q = db_.Prepare("UPDATE trial SET start_ns=?");
+    q.BindInt(1, r.start_ns);
+    return Done(q);
+  }
+  bool Insert(const StopRow& r) {
+    Statement q = db_.Prepare("UPDATE trial SET stop_ns=?, stop_reason=?");
+    q.BindInt(1, r.stop_ns);
+    q.BindText(2, r.reason);
+    return Done(q);
+  }
+  bool Insert(const SlotRow& r) {
+    slot_.BindText(1, r.robot_id);
+    slot_.BindText(2, spec::SlotModeName(r.slot));
+    slot_.BindText(3, r.mocap_subject);
+    return Done(slot_);
+  }
+  bool Insert(const LostRow& r) {
+    lost_.BindText(1, r.robot_id);
+    Done(lost_);
+    Statement& q = events_;
+    q.BindText(1, r.robot_id);
+    q.BindText(2, "");
+    q.BindInt(3, 0);
+    q.BindInt(4, r.t_ns);
+    q.BindInt(5, r.recv_ns);
+    q.BindInt(6, 0);
+    q.BindText(7, "AGENT_LOST");
+    q.BindInt(15, -1);
+    q.BindText(18, r.detail);
+    return Done(q);
+  }
+  bool Insert(const CoverageRow& r) {
+    coverage_.BindText(1, r.source);
+    coverage_.BindDouble(2, r.t_s);
+    coverage_.BindDouble(3, r.coverage);
+    coverage_.BindInt(4, r.recv_ns);
+    return Done(coverage_);
+  }
+  bool Insert(const AlignmentRow& r) {
+    Statement& q = alignment_;
+    q.BindText(1, r.a.robot_id);
+    q.BindText(2, r.a.source);
+    q.BindDouble(3, r.a.scale);
+    q.BindDouble(4, r.a.extent_ratio_x);
+    q.BindDouble(5, r.a.extent_ratio_y);
+    q.BindDouble(6, r.a.ate_rmse_m);
+    q.BindDouble(7, r.a.drift_per_m);
+    q.BindInt(8, r.a.pairs);
+    q.BindInt(9, r.recv_ns);
+    return Done(q);
+  }
+  bool Insert(const MetricRow& r) {
+    metric_.BindText(1, r.name);
+    metric_.BindText(2, r.robot_id);
+    metric_.BindDouble(3, r.value);
+    metric_.BindInt(4, r.recv_ns);
+    return Done(metric_);
+  }
+
+  void WriteStats(const WriterStats& s, int64_t now_ns) {
+    auto put = [&](const char* topic, const TopicStats& t) {
+      stats_.BindText(1, topic);
+      stats_.BindInt(2, t.received);
+      stats_.BindInt(3, t.written);
+      stats_.BindInt(4, t.malformed);
+      stats_.BindInt(5, now_ns);
+      Done(stats_);
+    };
+    put("swarm/telemetry", s.telemetry);
+    put("mocap/pose", s.mocap);
+    put("swarm/events", s.events);
+    put("swarm/status", s.status);
+    put("swarm/trial", s.commands);
+  }
+
+ private:
+  // Steps an INSERT/UPDATE; false (row not written: SQLite statements are
+  // atomic) when SQLite rejects it.
+  bool Done(Statement& q) {
+    const int rc = q.TryStep();
+    q.Reset();
+    if (rc != SQLITE_DONE) {
+      spdlog::warn("log: row rejected by SQLite: {}", db_.ErrorMessage());
+      return false;
+    }
+    return true;
+  }
+
+  Database db_;
+  Statement telemetry_, mocap_, events_, status_, agent_seen_, slot_, lost_, commands_, coverage_, alignment_,
+      metric_, stats_;
+};
+
+LogWriter::LogWriter(LogWriterOptions options) : options_(std::move(options)) {
+  const std::filesystem::path dir = std::filesystem::path(options_.path).parent_path();
+  if (!dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw LogError("cannot create the log directory '" + dir.string() + "': " + ec.message());
+  }
+  impl_ = std::make_unique<Impl>(options_.path);
+  thread_ = std::thread([this] { Run(); });
+}
+
+LogWriter::~LogWriter() { Close(); }
+
+void LogWriter::Push(Row row) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (closing_) return;
+  if (queue_.empty()) {
+    oldest_queued_ns_ = SteadyNowNs();
+    wake_.notify_one();
+  }
+  queue_.push_back(std::move(row));
+  ++pushed_;
+  if (queue_.size() > stats_.max_queue) stats_.max_queue = queue_.size();
+}
+
+void LogWriter::Append(const wire::Telemetry& s, const RecvTimes& t) { Push(Sample<wire::Telemetry>{s, t}); }
+void LogWriter::Append(const wire::MocapPose& s, const RecvTimes& t) { Push(Sample<wire::MocapPose>{s, t}); }
+void LogWriter::Append(const wire::RobotEvent& s, const RecvTimes& t) { Push(Sample<wire::RobotEvent>{s, t}); }
+void LogWriter::Append(const wire::AgentStatus& s, const RecvTimes& t) { Push(Sample<wire::AgentStatus>{s, t}); }
+void LogWriter::Append(const wire::TrialCommand& s, const RecvTimes& t) { Push(Sample<wire::TrialCommand>{s, t}); }
+void LogWriter::WriteTrial(const TrialInfo& info, int64_t created_ns) { Push(TrialRow{info, created_ns}); }
+void LogWriter::MarkStart(int64_t start_ns) { Push(StartRow{start_ns}); }
+void LogWriter::MarkStop(int64_t stop_ns, const std::string& reason) { Push(StopRow{stop_ns, reason}); }
+void LogWriter::WriteSlot(const std::string& robot_id, spec::SlotMode slot, const std::string& mocap_subject) {
+  Push(SlotRow{robot_id, slot, mocap_subject});
+}
+void LogWriter::WriteAgentLost(const std::string& robot_id, int64_t t_ns, int64_t recv_ns, const std::string& detail) {
+  Push(LostRow{robot_id, t_ns, recv_ns, detail});
+}
+void LogWriter::WriteCoverage(const std::string& source, double t_s, double coverage, int64_t recv_ns) {
+  Push(CoverageRow{source, t_s, coverage, recv_ns});
+}
+void LogWriter::WriteAlignment(const Alignment& a, int64_t recv_ns) { Push(AlignmentRow{a, recv_ns}); }
+void LogWriter::WriteMetric(const std::string& name, const std::string& robot_id, double value, int64_t recv_ns) {
+  Push(MetricRow{name, robot_id, value, recv_ns});
+}
+
+void LogWriter::Flush() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!thread_.joinable()) return;
+  const uint64_t target = pushed_;
+  flush_requested_ = true;
+  wake_.notify_one();
+  flushed_.wait(lock, [&] { return done_ >= target || !thread_.joinable(); });
+}
+
+void LogWriter::Close() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closing_) return;
+    closing_ = true;
+    wake_.notify_one();
+  }
+  if (thread_.joinable()) thread_.join();
+  try {
+    // Fold the WAL back into the main file so the log is a single file again.
+    impl_->db().Exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  } catch (const LogError& e) {
+    spdlog::warn("log: checkpoint on close failed: {}", e.what());
+  }
+  impl_.reset();
+  flushed_.notify_all();
+}
+
+WriterStats LogWriter::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+void LogWriter::Run() {
+  std::vector<Row> batch;
+  for (;;) {
+    uint64_t target = 0;
+    bool last = false;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      for (;;) {
+        if (closing_ || flush_requested_) break;
+        if (queue_.empty()) {
+          wake_.wait(lock);
+          continue;
+        }
+        const auto deadline = std::chrono::steady_clock::time_point(
+            std::chrono::nanoseconds(oldest_queued_ns_ + options_.max_commit_interval_ns));
+        if (std::chrono::steady_clock::now() >= deadline) break;
+        wake_.wait_until(lock, deadline);
+      }
+      batch.swap(queue_);
+      oldest_queued_ns_ = 0;
+      flush_requested_ = false;
+      target = pushed_;
+      last = closing_;
+    }
+    if (!batch.empty()) {
+      WriterStats delta;
+      int64_t written = 0;
+      try {
+        impl_->db().Exec("BEGIN");
+        for (const Row& row : batch) {
+          std::visit(
+              [&](const auto& r) {
+                using R = std::decay_t<decltype(r)>;
+                TopicStats* t = nullptr;
+                if constexpr (std::is_same_v<R, Sample<wire::Telemetry>>) t = &delta.telemetry;
+                if constexpr (std::is_same_v<R, Sample<wire::MocapPose>>) t = &delta.mocap;
+                if constexpr (std::is_same_v<R, Sample<wire::RobotEvent>>) t = &delta.events;
+                if constexpr (std::is_same_v<R, Sample<wire::AgentStatus>>) t = &delta.status;
+                if constexpr (std::is_same_v<R, Sample<wire::TrialCommand>>) t = &delta.commands;
+                const bool ok = impl_->Insert(r);
+                if (ok) ++written;
+                if (t) {
+                  ++t->received;
+                  ++(ok ? t->written : t->malformed);
+                }
+              },
+              row);
+        }
+        WriterStats total;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          for (auto [s, d] : {std::pair{&stats_.telemetry, &delta.telemetry}, {&stats_.mocap, &delta.mocap},
+                              {&stats_.events, &delta.events}, {&stats_.status, &delta.status},
+                              {&stats_.commands, &delta.commands}}) {
+            s->received += d->received;
+            s->written += d->written;
+            s->malformed += d->malformed;
+          }
+          total = stats_;
+        }
+        impl_->WriteStats(total, std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                     std::chrono::system_clock::now().time_since_epoch())
+                                     .count());
+        impl_->db().Exec("COMMIT");
+      } catch (const LogError& e) {
+        spdlog::error("log: commit of {} rows failed: {}", batch.size(), e.what());
+        try {
+          impl_->db().Exec("ROLLBACK");
+        } catch (const LogError&) {
+        }
+        written = 0;
+      }
+      batch.clear();
+      int64_t committed = 0;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++stats_.commits;
+        stats_.rows_committed += written;
+        committed = stats_.rows_committed;
+      }
+      if (options_.on_commit) options_.on_commit(committed);
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = target;
+      flushed_.notify_all();
+      if (last && queue_.empty()) return;
+    }
+  }
+}
+
+}  // namespace swarm::log

@@ -1,0 +1,163 @@
+// The trial log writer: one SQLite file per trial (schema: schema.sql).
+//
+// Producers (DDS reader callbacks, the orchestrator) call the Append*/Mark*
+// methods from any thread; they only copy the row into an in-memory queue and
+// never block on disk. One writer thread drains the queue in transactions that
+// are committed at most `max_commit_interval_ns` (100 ms) after the oldest
+// queued row arrived, using prepared statements. The database is in WAL mode
+// with synchronous=NORMAL: every commit survives the process being killed
+// (SIGKILL included), and readers (LogReader) see committed rows while the
+// writer writes. An OS crash or power loss may lose the last commits.
+//
+// A sample that cannot be written whole (empty key, non-finite pose,
+// enumerator out of range, SQLite rejecting the row) is counted as malformed
+// in recorder_stats and not written at all.
+#pragma once
+
+#include <array>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "ground_station/spec/trial_spec.h"
+#include "idl/wire_types.h"
+
+namespace swarm::log {
+
+// The schema version this writer creates (PRAGMA user_version).
+constexpr int kSchemaVersion = 1;
+
+// The schema text (schema.sql, compiled in).
+extern const char* const kSchemaSql;
+
+// Receive-side times of one sample, both ns.
+struct RecvTimes {
+  int64_t recv_ns = 0;  // recorder clock (CLOCK_REALTIME)
+  int64_t src_ns = 0;   // DDS source timestamp, 0 if unknown
+};
+
+// What the trial row holds (see schema.sql `trial`).
+struct TrialInfo {
+  std::string trial_id;
+  std::string spec_path;
+  std::string spec_text;
+  wire::ControllerParams params;
+  uint64_t seed = 0;
+  std::string dds_vendor;
+  int domain_id = 0;
+  double sim_speed = -1.0;   // < 0: no sim (NULL)
+  double duration_s = 0.0;
+  double stop_coverage = 0.0;  // 0: none (NULL)
+  spec::Arena arena;
+};
+
+// Builds TrialInfo from a validated spec.
+TrialInfo TrialInfoFromSpec(const spec::TrialSpec& spec, const std::string& trial_id);
+
+struct LogWriterOptions {
+  std::string path;                          // created (with its directory) if missing
+  int64_t max_commit_interval_ns = 100'000'000;  // a queued row is committed within this
+  // Called on the writer thread after each commit with the total rows
+  // committed so far (tests and the SIGKILL test use it).
+  std::function<void(int64_t rows_committed)> on_commit;
+};
+
+// Per-topic counters (recorder_stats).
+struct TopicStats {
+  int64_t received = 0;
+  int64_t written = 0;
+  int64_t malformed = 0;
+};
+
+struct WriterStats {
+  TopicStats telemetry, mocap, events, status, commands;
+  int64_t commits = 0;
+  int64_t rows_committed = 0;  // every table, including trial/agents/metrics rows
+  size_t max_queue = 0;        // deepest queue seen (rows)
+};
+
+class LogWriter {
+ public:
+  // Creates or opens the log at options.path, applies the schema. Throws
+  // LogError (ground_station/log/sqlite_db.h) naming the path.
+  explicit LogWriter(LogWriterOptions options);
+  ~LogWriter();  // Close()
+  LogWriter(const LogWriter&) = delete;
+  LogWriter& operator=(const LogWriter&) = delete;
+
+  // Samples from DDS (thread-safe, non-blocking).
+  void Append(const wire::Telemetry& sample, const RecvTimes& times);
+  void Append(const wire::MocapPose& sample, const RecvTimes& times);
+  void Append(const wire::RobotEvent& sample, const RecvTimes& times);
+  void Append(const wire::AgentStatus& sample, const RecvTimes& times);
+  void Append(const wire::TrialCommand& sample, const RecvTimes& times);
+
+  // Trial bookkeeping (thread-safe, queued in order with the samples).
+  void WriteTrial(const TrialInfo& info, int64_t created_ns);
+  void MarkStart(int64_t start_ns);
+  void MarkStop(int64_t stop_ns, const std::string& reason);
+  // A spec slot: creates/updates the agents row's slot and mocap subject.
+  void WriteSlot(const std::string& robot_id, spec::SlotMode slot, const std::string& mocap_subject);
+  // An agent lost liveliness: agents.state = 'LOST' plus an AGENT_LOST event
+  // (t_ns: ns since start on the recorder clock).
+  void WriteAgentLost(const std::string& robot_id, int64_t t_ns, int64_t recv_ns, const std::string& detail);
+  void WriteCoverage(const std::string& source, double t_s, double coverage, int64_t recv_ns);
+  struct Alignment {
+    std::string robot_id;
+    std::string source;  // 'live' | 'report'
+    double scale = 0, extent_ratio_x = 0, extent_ratio_y = 0, ate_rmse_m = 0, drift_per_m = 0;
+    int64_t pairs = 0;
+  };
+  void WriteAlignment(const Alignment& a, int64_t recv_ns);
+  void WriteMetric(const std::string& name, const std::string& robot_id, double value, int64_t recv_ns);
+
+  // Blocks until everything queued before the call is committed.
+  void Flush();
+  // Flushes, stops the writer thread, checkpoints and closes. Idempotent.
+  void Close();
+
+  WriterStats stats() const;
+  const std::string& path() const { return options_.path; }
+
+ private:
+  struct TrialRow { TrialInfo info; int64_t created_ns; };
+  struct StartRow { int64_t start_ns; };
+  struct StopRow { int64_t stop_ns; std::string reason; };
+  struct SlotRow { std::string robot_id; spec::SlotMode slot; std::string mocap_subject; };
+  struct LostRow { std::string robot_id; int64_t t_ns; int64_t recv_ns; std::string detail; };
+  struct CoverageRow { std::string source; double t_s; double coverage; int64_t recv_ns; };
+  struct AlignmentRow { Alignment a; int64_t recv_ns; };
+  struct MetricRow { std::string name; std::string robot_id; double value; int64_t recv_ns; };
+  template <typename T>
+  struct Sample { T msg; RecvTimes times; };
+  using Row = std::variant<Sample<wire::Telemetry>, Sample<wire::MocapPose>, Sample<wire::RobotEvent>,
+                           Sample<wire::AgentStatus>, Sample<wire::TrialCommand>, TrialRow, StartRow, StopRow,
+                           SlotRow, LostRow, CoverageRow, AlignmentRow, MetricRow>;
+  class Impl;
+
+  void Push(Row row);
+  void Run();
+
+  LogWriterOptions options_;
+  std::unique_ptr<Impl> impl_;  // SQLite side, used only by the writer thread
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;     // writer: rows queued, flush or close
+  std::condition_variable flushed_;  // Flush(): a commit finished
+  std::vector<Row> queue_;
+  int64_t oldest_queued_ns_ = 0;    // steady clock of the oldest queued row, 0 = empty
+  uint64_t pushed_ = 0;             // rows pushed so far
+  uint64_t done_ = 0;               // rows committed (or rejected) so far
+  bool flush_requested_ = false;
+  bool closing_ = false;
+  WriterStats stats_;
+  std::thread thread_;
+};
+
+}  // namespace swarm::log
