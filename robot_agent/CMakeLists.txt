@@ -15,6 +15,17 @@ add_library(swarm_controller STATIC
 target_compile_options(swarm_controller PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_controller PUBLIC ${PROJECT_SOURCE_DIR})
 
+# robot_agent_bodies: the body registry and the bodies built into robot_agent
+# (replay here; sim and epuck-spi link their libraries in and add one line to
+# body/body_registry.cpp).
+add_library(robot_agent_bodies STATIC
+  body/body_registry.cpp
+  body/replay_body.cpp
+  body/replay_script.cpp
+)
+target_compile_options(robot_agent_bodies PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(robot_agent_bodies PUBLIC swarm_controller yaml-cpp)
+
 # One gtest binary for the whole folder. Other engineers append their test
 # sources to ROBOT_AGENT_TEST_SOURCES (and libraries to ROBOT_AGENT_TEST_LIBS).
 set(ROBOT_AGENT_TEST_SOURCES
@@ -26,8 +37,10 @@ set(ROBOT_AGENT_TEST_SOURCES
   controller/params_test.cpp
   controller/random_walk_test.cpp
   controller/repel_test.cpp
+  body/replay_body_test.cpp
+  body/replay_script_test.cpp
 )
-set(ROBOT_AGENT_TEST_LIBS swarm_controller)
+set(ROBOT_AGENT_TEST_LIBS swarm_controller robot_agent_bodies)
 
 swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS})
 if(TARGET robot_agent_test)

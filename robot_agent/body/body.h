@@ -25,6 +25,12 @@ class Body {
   // whose world runs at a speed factor): the agent loop then does not sleep
   // and takes its time from the body (tick count x 10 ms).
   virtual bool paces_loop() const { return false; }
+  // True if the body is simulated (the agent then reports AgentKind SIM).
+  virtual bool simulated() const { return false; }
+  // Called by the agent when a trial starts, before the trial's first
+  // Exchange(). A body with its own notion of trial time (the replay script)
+  // rewinds here; others need not do anything.
+  virtual void OnTrialStart() {}
 };
 
 }  // namespace swarm::body
