@@ -56,38 +56,27 @@ UniformGrid::UniformGrid(Vec2 min, Vec2 max, double cell_m, const std::vector<Se
     wall_start_[c + 1] = wall_start_[c] + static_cast<uint32_t>(lists[c].size());
     wall_index_.insert(wall_index_.end(), lists[c].begin(), lists[c].end());
   }
-  robot_start_.assign(cells + 1, 0);
+  head_.assign(cells, -1);
 }
 
 void UniformGrid::BinRobots(const std::vector<Vec2>& positions, const std::vector<uint8_t>& active) {
+  for (uint32_t c : occupied_) head_[c] = -1;
+  occupied_.clear();
   const size_t n = positions.size();
-  robot_cell_.resize(n);
-  std::fill(robot_start_.begin(), robot_start_.end(), 0u);
-  size_t count = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
-    const uint32_t c = static_cast<uint32_t>(Cell(positions[i]));
-    robot_cell_[i] = c;
-    ++robot_start_[c + 1];
-    ++count;
+  next_.assign(n, -1);
+  // Insert from the last robot to the first so each list runs in index order.
+  for (size_t k = n; k-- > 0;) {
+    if (!active[k]) continue;
+    const uint32_t c = static_cast<uint32_t>(Cell(positions[k]));
+    if (head_[c] < 0) occupied_.push_back(c);
+    next_[k] = head_[c];
+    head_[c] = static_cast<int32_t>(k);
   }
-  for (size_t c = 1; c < robot_start_.size(); ++c) robot_start_[c] += robot_start_[c - 1];
-  robot_index_.resize(count);
-  // Fill in robot order so each cell lists robots by increasing index (deterministic).
-  std::vector<uint32_t>& fill = robot_cell_;  // reuse: becomes the write cursor per robot
-  for (size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
-    robot_index_[robot_start_[fill[i]]++] = static_cast<uint32_t>(i);
-  }
-  // robot_start_[c] now holds the end of cell c; shift back to starts.
-  for (size_t c = robot_start_.size() - 1; c > 0; --c) robot_start_[c] = robot_start_[c - 1];
-  robot_start_[0] = 0;
 }
 
 size_t UniformGrid::bytes() const {
-  return (wall_start_.capacity() + wall_index_.capacity() + robot_start_.capacity() + robot_index_.capacity() +
-          robot_cell_.capacity()) *
-         sizeof(uint32_t);
+  return (wall_start_.capacity() + wall_index_.capacity() + occupied_.capacity()) * sizeof(uint32_t) +
+         (head_.capacity() + next_.capacity()) * sizeof(int32_t);
 }
 
 }  // namespace swarm::sim

@@ -4,7 +4,8 @@
 //
 // Cells are square, `cell_m` wide, in the world frame. Walls are binned once
 // (each cell lists the walls within `wall_reach_m` of any point of the cell);
-// robots are re-binned every tick with a counting sort.
+// robots are re-binned every tick into per-cell linked lists (cost linear in
+// the number of robots, not in the number of cells).
 #pragma once
 
 #include <cstdint>
@@ -31,9 +32,10 @@ class UniformGrid {
 
   // Re-bins the robots at `positions` (only those with active[i] != 0).
   void BinRobots(const std::vector<Vec2>& positions, const std::vector<uint8_t>& active);
-  // Robots binned in cell (cx, cy), [begin, end); cx, cy must be in range.
-  const uint32_t* RobotsBegin(int cx, int cy) const { return robot_index_.data() + robot_start_[cy * nx_ + cx]; }
-  const uint32_t* RobotsEnd(int cx, int cy) const { return robot_index_.data() + robot_start_[cy * nx_ + cx + 1]; }
+  // Robots binned in cell (cx, cy) (in range), in increasing index order:
+  //   for (int32_t j = FirstRobot(cx, cy); j >= 0; j = NextRobot(j)) ...
+  int32_t FirstRobot(int cx, int cy) const { return head_[cy * nx_ + cx]; }
+  int32_t NextRobot(int32_t j) const { return next_[j]; }
 
   size_t bytes() const;
 
@@ -45,9 +47,9 @@ class UniformGrid {
   int ny_ = 1;
   std::vector<uint32_t> wall_start_;
   std::vector<uint32_t> wall_index_;
-  std::vector<uint32_t> robot_start_;
-  std::vector<uint32_t> robot_index_;
-  std::vector<uint32_t> robot_cell_;
+  std::vector<int32_t> head_;      // per cell: first robot, -1 = none
+  std::vector<int32_t> next_;      // per robot: next robot in its cell
+  std::vector<uint32_t> occupied_; // cells with robots (to clear them)
 };
 
 }  // namespace swarm::sim

@@ -33,9 +33,9 @@ IrModel::IrModel(double noise_scale)
   lut_mean_.resize(n);
   lut_rel_sd_.resize(n);
   for (size_t k = 0; k < n; ++k) {
-    const double d = (static_cast<double>(k) + 0.5) / kLutPerM;  // bin centre
-    lut_mean_[k] = static_cast<float>(MeanValue(d));
-    lut_rel_sd_[k] = static_cast<float>(noise_scale_ * RelativeNoise(d));
+    const double d = static_cast<double>(k) / kLutPerM;
+    lut_mean_[k] = MeanValue(d);
+    lut_rel_sd_[k] = static_cast<float>(noise_scale_ * RelativeNoise(d + 0.5 / kLutPerM));
   }
 }
 

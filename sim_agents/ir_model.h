@@ -30,11 +30,13 @@ class IrModel {
   double max_range_m() const { return max_range_m_; }
 
   // A noisy raw reading, rounded and clamped to [0, 4095]. Uses a look-up
-  // table at 0.05 mm resolution: this runs for every ray that hits.
+  // table at 0.05 mm steps (linear between steps: exact, since every table
+  // distance is a step): this runs for every ray that hits.
   uint16_t Sample(double distance_m, Rng& rng) const {
     if (!(distance_m < max_range_m_)) return 0;
-    const size_t k = static_cast<size_t>(distance_m * kLutPerM);
-    const double mean = lut_mean_[k];
+    const double u = distance_m * kLutPerM;
+    const size_t k = static_cast<size_t>(u);
+    const double mean = lut_mean_[k] + (u - static_cast<double>(k)) * (lut_mean_[k + 1] - lut_mean_[k]);
     double v = mean;
     if (noise_scale_ > 0.0) v += mean * lut_rel_sd_[k] * rng.Gaussian();
     if (v <= 0.0) return 0;
@@ -48,8 +50,8 @@ class IrModel {
   static constexpr double kLutPerM = 20000.0;  // 0.05 mm bins
   double noise_scale_;
   double max_range_m_;
-  std::vector<float> lut_mean_;
-  std::vector<float> lut_rel_sd_;
+  std::vector<double> lut_mean_;   // at k / kLutPerM
+  std::vector<float> lut_rel_sd_;  // over [k, k + 1) / kLutPerM
 };
 
 }  // namespace swarm::sim

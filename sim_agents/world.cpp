@@ -82,9 +82,10 @@ void World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_
   const int cy = grid_.CellY(p.y);
   for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
     for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
-        if (*j == i || (!with_real && !active_sim_[*j])) continue;
-        if (Norm2(pos_[*j] - p) <= disc_reach2 && nd < 32) discs[nd++] = *j;
+      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
+        const size_t j = static_cast<size_t>(jj);
+        if (j == i || (!with_real && !active_sim_[j])) continue;
+        if (Norm2(pos_[j] - p) <= disc_reach2 && nd < 32) discs[nd++] = static_cast<uint32_t>(j);
       }
     }
   }
@@ -148,9 +149,10 @@ CameraShot World::TakeShot(size_t i) {
   const int cy = grid_.CellY(p.y);
   for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
     for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
-        if (*j == i) continue;
-        const Vec2 d = pos_[*j] - p;
+      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
+        const size_t j = static_cast<size_t>(jj);
+        if (j == i) continue;
+        const Vec2 d = pos_[j] - p;
         const double dist = Norm(d);
         const double surface = dist - 2.0 * radius_m_;
         if (surface > range) continue;
@@ -190,10 +192,11 @@ bool World::TryMove(size_t i, Vec2 target) {
   const int cy = grid_.CellY(p.y);
   for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
     for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
-        if (*j == i) continue;
-        const double d2 = Norm2(target - pos_[*j]);
-        if (d2 < contact2 && d2 < Norm2(p - pos_[*j])) return false;
+      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
+        const size_t j = static_cast<size_t>(jj);
+        if (j == i) continue;
+        const double d2 = Norm2(target - pos_[j]);
+        if (d2 < contact2 && d2 < Norm2(p - pos_[j])) return false;
       }
     }
   }
@@ -228,12 +231,13 @@ void World::MoveWithContacts(size_t i, Vec2 delta) {
   const int cy = grid_.CellY(p.y);
   for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
     for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (const uint32_t* j = grid_.RobotsBegin(x, y); j != grid_.RobotsEnd(x, y); ++j) {
-        if (*j == i) continue;
-        const double d2 = Norm2(target - pos_[*j]);
+      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
+        const size_t j = static_cast<size_t>(jj);
+        if (j == i) continue;
+        const double d2 = Norm2(target - pos_[j]);
         if (d2 < 4.0 * r2 && 2.0 * radius_m_ - std::sqrt(d2) > deepest) {
           deepest = 2.0 * radius_m_ - std::sqrt(d2);
-          normal = p - pos_[*j];
+          normal = p - pos_[j];
         }
       }
     }

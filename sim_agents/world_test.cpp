@@ -1,0 +1,218 @@
+#include "sim_agents/world.h"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim_agents/test_util.h"
+
+namespace swarm::sim {
+namespace {
+
+using controller::WheelCommand;
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<WheelCommand> Commands(size_t n, double left, double right) {
+  std::vector<WheelCommand> c(n);
+  for (auto& w : c) {
+    w.left_m_s = left;
+    w.right_m_s = right;
+  }
+  return c;
+}
+
+TEST(World, StraightLineSpeed) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.robots.push_back(testing::Robot("a", 0.5, 0.5, kPi / 6));
+  World w(spec);
+  for (int t = 0; t < 100; ++t) w.Step(Commands(1, 0.1, 0.1));
+  EXPECT_NEAR(w.pose(0).x_m, 0.5 + 0.1 * std::cos(kPi / 6), 1e-12);
+  EXPECT_NEAR(w.pose(0).y_m, 0.5 + 0.1 * std::sin(kPi / 6), 1e-12);
+  EXPECT_NEAR(w.pose(0).yaw_rad, kPi / 6, 1e-12);
+  EXPECT_EQ(w.t_ns(), 100 * kTickNs);
+
+  // A distance scale of 0.8 moves 80 % of the commanded distance.
+  spec.odometry_error.distance_scale = {0.8, 0.0};
+  World w2(spec);
+  for (int t = 0; t < 100; ++t) w2.Step(Commands(1, 0.1, 0.1));
+  EXPECT_NEAR(std::hypot(w2.pose(0).x_m - 0.5, w2.pose(0).y_m - 0.5), 0.08, 1e-12);
+}
+
+TEST(World, TurnRateFromWheelSpeeds) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.robots.push_back(testing::Robot("a", 1.0, 1.0, 0.0));
+  const double omega = 100.0 * kPi / 180.0;  // the thesis: 1 deg per tick
+  const double v = omega * spec.axle_m / 2;
+  {
+    World w(spec);
+    for (int t = 0; t < 90; ++t) w.Step(Commands(1, -v, v));
+    EXPECT_NEAR(w.pose(0).yaw_rad, kPi / 2, 1e-9);
+    EXPECT_NEAR(w.pose(0).x_m, 1.0, 1e-12);  // in place
+  }
+  {
+    // Turn calibration and a 10 % wider true wheelbase.
+    spec.odometry_error.turn_scale = {1.14, 0.0};
+    spec.odometry_error.wheelbase_ratio = {1.1, 0.0};
+    World w(spec);
+    for (int t = 0; t < 90; ++t) w.Step(Commands(1, -v, v));
+    EXPECT_NEAR(w.pose(0).yaw_rad, kPi / 2 * 1.14 / 1.1, 1e-9);
+  }
+  {
+    // An arc: left 0.05, right 0.1 m/s gives v = 0.075, omega = 0.05 / axle.
+    spec.odometry_error.turn_scale = {1.0, 0.0};
+    spec.odometry_error.wheelbase_ratio = {1.0, 0.0};
+    World w(spec);
+    for (int t = 0; t < 100; ++t) w.Step(Commands(1, 0.05, 0.1));
+    const double wz = 0.05 / spec.axle_m;
+    const double radius = 0.075 / wz;
+    EXPECT_NEAR(w.pose(0).yaw_rad, wz * 1.0, 1e-9);
+    EXPECT_NEAR(w.pose(0).x_m, 1.0 + radius * std::sin(wz), 1e-6);
+    EXPECT_NEAR(w.pose(0).y_m, 1.0 + radius * (1 - std::cos(wz)), 1e-6);
+  }
+}
+
+// Each sensor facing the +x wall of a 2 m box reads the table's value at its
+// distance from the wall.
+TEST(World, IrValueAgainstWallAtEachBearing) {
+  const IrModel ir(0.0);
+  for (int k = 0; k < 8; ++k) {
+    for (double d : {0.0, 0.004, 0.012, 0.02, 0.035, 0.05, 0.069, 0.08, 0.1}) {
+      SimSpec spec = testing::PerfectSpec();
+      // Sensor k points along +x when yaw = -bearing_k; its ray starts on the rim.
+      const double yaw = -kIrBearingRad[k];
+      const double x = 2.0 - d - spec.ir.ring_radius_m;
+      if (2.0 - x < spec.robot_radius_m) continue;
+      spec.robots.push_back(testing::Robot("a", x, 1.0, yaw));
+      World w(spec);
+      controller::SensorFrame f;
+      w.Sense(0, f);
+      EXPECT_NEAR(f.ir[k], ir.MeanValue(d), 1.5 + 0.02 * ir.MeanValue(d)) << "sensor " << k << " d " << d;
+      // The opposite-ish sensors see nothing (the box is 2 m wide).
+      int lit = 0;
+      for (int j = 0; j < 8; ++j) lit += f.ir[j] > 0;
+      if (d > 0.09) {
+        EXPECT_EQ(lit, 0);
+      }
+    }
+  }
+}
+
+TEST(World, IrValueAgainstAnotherRobot) {
+  const IrModel ir(0.0);
+  for (double gap : {0.005, 0.02, 0.04, 0.06}) {
+    SimSpec spec = testing::PerfectSpec();
+    const double r = spec.robot_radius_m;
+    // b on a's left (IR5 at +90 deg): the ray meets b's disc after `gap`.
+    spec.robots.push_back(testing::Robot("a", 1.0, 1.0, 0.0));
+    spec.robots.push_back(testing::Robot("b", 1.0, 1.0 + 2 * r + gap, 0.0));
+    World w(spec);
+    controller::SensorFrame f;
+    w.Sense(0, f);
+    EXPECT_EQ(f.ir[5], ir.Exact(gap)) << gap;
+    EXPECT_EQ(f.ir[2], 0);
+    // IR6 at 45.8 deg: solve the ray-circle intersection independently.
+    const double b = kIrBearingRad[6];
+    const double ox = r * std::cos(b), oy = r * std::sin(b);  // relative to a
+    const double dx = std::cos(b), dy = std::sin(b);
+    const double cy = 2 * r + gap;
+    // |o + t d - (0, cy)|^2 = r^2
+    const double B = ox * dx + (oy - cy) * dy;
+    const double C = ox * ox + (oy - cy) * (oy - cy) - r * r;
+    const double disc = B * B - C;
+    if (disc >= 0) {
+      EXPECT_NEAR(f.ir[6], ir.Exact(-B - std::sqrt(disc)), 1.0) << gap;
+    } else {
+      EXPECT_EQ(f.ir[6], 0) << gap;
+    }
+    // And b sees a on its right (IR2).
+    w.Sense(1, f);
+    EXPECT_EQ(f.ir[2], ir.Exact(gap));
+  }
+}
+
+TEST(World, PushingAWallStallsWhileStepsCount) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.robots.push_back(testing::Robot("a", 1.9, 1.0, 0.0));  // 10 cm from the +x wall
+  World w(spec);
+  for (int t = 0; t < 300; ++t) w.Step(Commands(1, 0.1, 0.1));  // 30 cm commanded
+  EXPECT_NEAR(w.pose(0).x_m, 2.0 - spec.robot_radius_m, 1e-3);
+  EXPECT_GE(2.0 - w.pose(0).x_m, spec.robot_radius_m);
+  EXPECT_NEAR(w.true_distance_m(0), 0.1 - spec.robot_radius_m, 1e-3);
+  EXPECT_GT(w.blocked_ticks(0), 200u);
+  controller::SensorFrame f;
+  w.Sense(0, f);
+  EXPECT_NEAR((*f.steps)[0], 0.3 / (2 * kPi * 0.0205 / 1000), 1.0);  // the motors kept stepping
+  EXPECT_GT(f.ir[0], 1000);
+}
+
+TEST(World, SlidesAlongAWallHitObliquely) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.robots.push_back(testing::Robot("a", 1.9, 1.0, kPi / 4));
+  World w(spec);
+  for (int t = 0; t < 300; ++t) w.Step(Commands(1, 0.1, 0.1));
+  EXPECT_GE(2.0 - w.pose(0).x_m, spec.robot_radius_m);
+  EXPECT_GT(w.pose(0).y_m, 1.0 + 0.15);  // slid up along the wall
+}
+
+TEST(World, PushingARobotStallsAndDoesNotMoveIt) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.robots.push_back(testing::Robot("a", 1.0, 1.0, 0.0));
+  spec.robots.push_back(testing::Robot("b", 1.1, 1.0, kPi));
+  World w(spec);
+  auto cmd = Commands(2, 0.1, 0.1);
+  for (int t = 0; t < 200; ++t) w.Step(cmd);
+  const double d = std::hypot(w.pose(0).x_m - w.pose(1).x_m, w.pose(0).y_m - w.pose(1).y_m);
+  EXPECT_GE(d, 2 * spec.robot_radius_m);
+  EXPECT_NEAR(d, 2 * spec.robot_radius_m, 2e-3);
+  EXPECT_NEAR(w.pose(0).y_m, 1.0, 1e-12);
+}
+
+TEST(World, CameraSeesRobotBoundaryOrNeither) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.camera.lux = 1e9;  // no misrecognition
+  spec.robots.push_back(testing::Robot("a", 1.0, 1.0, 0.0));     // faces b
+  spec.robots.push_back(testing::Robot("b", 1.1, 1.0, 0.0));     // faces the wall 0.865 m away
+  spec.robots.push_back(testing::Robot("c", 1.95, 0.3, 0.0));    // faces the wall 1.5 cm away
+  World w(spec);
+  std::vector<WheelCommand> cmd(3);
+  for (auto& c : cmd) c.camera_request = true;
+  w.Step(cmd);
+  for (auto& c : cmd) c.camera_request = false;
+  controller::SensorFrame f;
+  std::vector<wire::CameraClass> got(3, wire::CameraClass::kNone);
+  for (int t = 0; t < 20; ++t) {
+    for (size_t i = 0; i < 3; ++i) {
+      w.Sense(i, f);
+      if (f.camera != wire::CameraClass::kNone) got[i] = f.camera;
+    }
+    w.Step(cmd);
+  }
+  EXPECT_EQ(got[0], wire::CameraClass::kRobot);
+  EXPECT_EQ(got[1], wire::CameraClass::kNeither);
+  EXPECT_EQ(got[2], wire::CameraClass::kBoundary);
+  EXPECT_NEAR(w.last_camera(2).distance_m, 0.015, 1e-9);
+}
+
+TEST(World, RealRobotsAreObstaclesAndGetVirtualIr) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.robots.push_back(testing::Robot("sim", 1.0, 1.0, 0.0));
+  RobotSpec real = testing::Robot("real", 0, 0, 0);
+  real.body = BodyKind::kReal;
+  spec.robots.push_back(real);
+  World w(spec);
+  EXPECT_FALSE(w.simulated(1));
+  w.SetExternalPose(1, {1.0, 1.0 + 0.07 + 0.02, -kPi / 2});  // 2 cm gap, facing the sim robot
+  controller::SensorFrame f;
+  w.Sense(0, f);
+  EXPECT_EQ(f.ir[5], IrModel(0).Exact(0.02));
+  const auto vir = w.VirtualIr(1);
+  EXPECT_GT(vir[0], 200);  // front sensors see the sim robot 2 cm ahead
+  EXPECT_GT(vir[7], 200);
+  // Walls are real for the real robot: near a wall but far from sim robots, nothing.
+  w.SetExternalPose(1, {0.04, 1.8, kPi});
+  EXPECT_EQ(w.VirtualIr(1), (std::array<uint16_t, 8>{}));
+}
+
+}  // namespace
+}  // namespace swarm::sim
