@@ -30,17 +30,21 @@ set(_vicon_test_sources
 set(_vicon_test_libs swarm_vicon_bridge)
 
 # The executable and the DDS end-to-end test need the vendor-neutral DDS layer.
-if(TARGET swarm_dds AND TARGET swarm_common)
+if(TARGET swarm_dds)
   add_executable(vicon_bridge main.cpp)
   target_compile_options(vicon_bridge PRIVATE ${SWARM_WARNINGS})
-  target_link_libraries(vicon_bridge PRIVATE swarm_vicon_bridge swarm_dds swarm_common CLI11::CLI11 spdlog::spdlog)
+  target_link_libraries(vicon_bridge PRIVATE swarm_vicon_bridge swarm_dds CLI11::CLI11 spdlog::spdlog)
   list(APPEND _vicon_test_sources bridge_dds_test.cpp)
   list(APPEND _vicon_test_libs swarm_dds)
 else()
-  message(STATUS "vicon_bridge: swarm_dds/swarm_common not available yet, building the libraries and tests only")
+  message(STATUS "vicon_bridge: swarm_dds not available yet, building the libraries and tests only")
 endif()
 
 swarm_add_test(vicon_bridge_test SOURCES ${_vicon_test_sources} LIBS ${_vicon_test_libs} LABELS vicon)
+if(TARGET vicon_bridge AND TARGET vicon_bridge_test)
+  target_compile_definitions(vicon_bridge_test PRIVATE VICON_BRIDGE_EXE="$<TARGET_FILE:vicon_bridge>")
+  add_dependencies(vicon_bridge_test vicon_bridge)
+endif()
 
 # libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ ... or
 # vicon_bridge/fuzz/build_fuzzer.sh with the default gcc build. With gcc the

@@ -111,17 +111,27 @@ void Mutate(std::mt19937_64& rng, std::vector<uint8_t>& b) {
 int main(int argc, char** argv) {
   const long total = argc > 1 ? std::atol(argv[1]) : 1'000'000;
   std::mt19937_64 rng(20170901);  // fixed seed: reproducible
+  // Valid datagrams are copies of 256 pre-built ones (0..13 objects, random
+  // values), which keeps the sanitized run to a few seconds.
+  std::vector<std::vector<uint8_t>> templates;
+  std::vector<int> template_objects;
+  for (int t = 0; t < 256; ++t) {
+    int n = 0;
+    templates.push_back(ValidDatagram(rng, &n));
+    template_objects.push_back(n);
+  }
   ParsedDatagram out;
+  std::vector<uint8_t> bytes;
   long kept_objects = 0, rejected = 0, valid_ok = 0;
   for (long i = 0; i < total; ++i) {
-    std::vector<uint8_t> bytes;
-    int n_objects = 0;
     const int kind = static_cast<int>(i % 10);
-    if (kind < 2) {
-      bytes = ValidDatagram(rng, &n_objects);
-    } else if (kind < 8) {
-      bytes = ValidDatagram(rng, &n_objects);
-      Mutate(rng, bytes);
+    const size_t t = rng() % templates.size();
+    const int n_objects = template_objects[t];
+    if (kind < 8) {
+      bytes = templates[t];
+      const uint32_t frame = static_cast<uint32_t>(rng());
+      std::memcpy(bytes.data(), &frame, 4);  // little-endian host
+      if (kind >= 2) Mutate(rng, bytes);
     } else {
       bytes.resize(rng() % 1100);
       for (auto& x : bytes) x = static_cast<uint8_t>(rng());

@@ -1,0 +1,150 @@
+// vicon_bridge: Vicon Tracker UDP object stream (or a recorded CSV export)
+// onto the DDS topic mocap/pose (MocapPose, best-effort, keyed by subject).
+//
+//   vicon_bridge --source udp [--port 51001] [--bind ADDR] [--rate-hz 100]
+//   vicon_bridge --source csv FILE [--speed X|max]
+//   common: [--map VICON=NAME ... | --map FILE.yaml] [--pass-unmapped]
+//           [--dds fastdds|cyclonedds] [--domain N] [--dds-config FILE]
+//           [--log-level info] [--stats-period-s 5]
+// See vicon_bridge/README.md.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_dds/participant.h"
+#include "vicon_bridge/bridge.h"
+#include "vicon_bridge/csv_recording.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace swarm;
+  CLI::App app{"vicon_bridge: Vicon Tracker UDP object stream / CSV export -> DDS mocap/pose"};
+  std::string source;
+  std::vector<std::string> csv_file;  // positional after --source csv
+  int port = 51001;
+  std::string bind_address = "0.0.0.0";
+  double rate_hz = 100.0;
+  std::string speed = "1";
+  std::vector<std::string> maps;
+  bool pass_unmapped = false;
+  std::string dds_vendor = "fastdds";
+  int domain = 0;
+  std::string dds_config;
+  std::string log_level = "info";
+  double stats_period_s = 5.0;
+  bool keep_absent = false;
+  double wait_for_reader_s = -1;  // default: 0 for udp, 3 for csv
+
+  app.add_option("--source", source, "udp (live Tracker stream) or csv (recorded export)")
+      ->required()
+      ->check(CLI::IsMember({"udp", "csv"}));
+  app.add_option("file", csv_file, "CSV file (with --source csv)");
+  app.add_option("--port", port, "UDP port Tracker sends to (udp)")->check(CLI::Range(0, 65535));
+  app.add_option("--bind", bind_address, "local IPv4 address to bind, or a multicast group (udp)");
+  app.add_option("--rate-hz", rate_hz, "Tracker frame rate in Hz, for t_ns = frame / rate (udp)");
+  app.add_option("--speed", speed, "replay speed factor, or 'max' (csv)");
+  app.add_option("--map", maps, "VICON=PUBLISHED subject mapping, or a YAML map file (repeatable)");
+  app.add_flag("--pass-unmapped", pass_unmapped, "with --map, also publish unmapped subjects under their own name");
+  app.add_flag("--no-absent-occluded", keep_absent, "do not publish subjects missing from a frame as occluded (udp)");
+  app.add_option("--dds", dds_vendor, "DDS vendor")->check(CLI::IsMember({"fastdds", "cyclonedds"}));
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--dds-config", dds_config, "vendor XML config file");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  app.add_option("--stats-period-s", stats_period_s, "seconds between stream stats lines");
+  app.add_option("--wait-for-reader-s", wait_for_reader_s,
+                 "before publishing, wait up to this long for a matched mocap/pose reader (default: udp 0, csv 3)");
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+
+  try {
+    vicon::SubjectMap subjects;
+    for (const std::string& m : maps) {
+      if (m.find('=') == std::string::npos && (EndsWith(m, ".yaml") || EndsWith(m, ".yml"))) {
+        subjects.LoadYamlFile(m);
+      } else {
+        subjects.AddEntry(m);
+      }
+    }
+    if (pass_unmapped) subjects.set_pass_unmapped(true);
+
+    // Validate the source options before joining DDS.
+    vicon::UdpBridgeOptions udp_options;
+    vicon::ReplayOptions replay_options;
+    std::unique_ptr<vicon::CsvRecording> recording;
+    if (source == "udp") {
+      if (!csv_file.empty()) throw std::invalid_argument("a file argument only goes with --source csv");
+      udp_options.udp.port = port;
+      udp_options.udp.bind_address = bind_address;
+      udp_options.poses.frame_rate_hz = rate_hz;
+      udp_options.poses.report_absent_as_occluded = !keep_absent;
+      udp_options.stats_period_s = stats_period_s;
+      udp_options.Validate();
+    } else {
+      if (csv_file.size() != 1) throw std::invalid_argument("--source csv needs exactly one FILE");
+      replay_options = vicon::ParseReplaySpeed(speed);
+      recording = std::make_unique<vicon::CsvRecording>(vicon::ReadViconCsv(csv_file[0]));
+      spdlog::info("csv {}: section {}, {} subjects, {} frames at {} Hz", csv_file[0], recording->section,
+                   recording->subjects.size(), recording->frames.size(), recording->frame_rate_hz);
+    }
+
+    dds::ParticipantOptions participant_options;
+    participant_options.vendor = dds::ParseVendor(dds_vendor);
+    participant_options.domain_id = domain;
+    participant_options.name = "vicon_bridge";
+    participant_options.config_file = dds_config;
+    auto participant = dds::Participant::Create(participant_options);
+    dds::Writer<wire::MocapPose> writer(*participant);
+    // Best-effort samples written before discovery matches a reader are
+    // lost; a replay waits (briefly) so a recorder gets the first frames.
+    if (wait_for_reader_s < 0) wait_for_reader_s = source == "csv" ? 3.0 : 0.0;
+    for (double waited_s = 0; waited_s < wait_for_reader_s && writer.MatchedReaders() == 0 && !g_stop;
+         waited_s += 0.01) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    uint64_t write_failures = 0;
+    auto sink = [&](const wire::MocapPose& pose) {
+      if (!writer.Write(pose)) ++write_failures;
+    };
+
+    if (source == "udp") {
+      vicon::UdpBridge bridge(udp_options, std::move(subjects), sink,
+                              [](const std::string& line) { spdlog::info("stats {}", line); });
+      spdlog::info("listening on {}:{} (Tracker rate {} Hz), publishing mocap/pose via {} domain {}", bind_address,
+                   bridge.port(), rate_hz, dds_vendor, domain);
+      bridge.Run(g_stop);
+    } else {
+      const vicon::CsvBridgeResult result = vicon::ReplayCsvToSink(
+          *recording, replay_options, vicon::SteadyReplayClock(), std::move(subjects), sink, &g_stop);
+      spdlog::info("stats {}", result.SummaryLine());
+    }
+    if (write_failures > 0) spdlog::warn("DDS write failures: {}", write_failures);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
