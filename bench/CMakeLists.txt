@@ -1,3 +1,10 @@
 # Benchmarks: each `./swarm bench NAME` runs bench/NAME.sh, which runs binaries
 # built here and prints one key=value line per case. Benchmarks assert nothing.
 # Each component appends its own target below.
+
+# vicon_bridge: ./swarm bench vicon (bench/vicon.sh)
+if(TARGET swarm_vicon_bridge AND TARGET swarm_dds)
+  add_executable(vicon_bench vicon_bench.cpp)
+  target_compile_options(vicon_bench PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(vicon_bench PRIVATE swarm_vicon_bridge swarm_dds)
+endif()
