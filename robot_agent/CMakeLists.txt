@@ -26,6 +26,16 @@ add_library(robot_agent_bodies STATIC
 target_compile_options(robot_agent_bodies PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(robot_agent_bodies PUBLIC swarm_controller yaml-cpp)
 
+# robot_agent_core: the agent's logic without DDS (trial handling, telemetry
+# and events, the fixed-rate loop, the non-blocking sink).
+add_library(robot_agent_core STATIC
+  agent/agent_core.cpp
+  agent/agent_loop.cpp
+  agent/queued_sink.cpp
+)
+target_compile_options(robot_agent_core PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(robot_agent_core PUBLIC swarm_controller Threads::Threads)
+
 # One gtest binary for the whole folder. Other engineers append their test
 # sources to ROBOT_AGENT_TEST_SOURCES (and libraries to ROBOT_AGENT_TEST_LIBS).
 set(ROBOT_AGENT_TEST_SOURCES
@@ -37,10 +47,13 @@ set(ROBOT_AGENT_TEST_SOURCES
   controller/params_test.cpp
   controller/random_walk_test.cpp
   controller/repel_test.cpp
+  agent/agent_core_test.cpp
+  agent/agent_loop_test.cpp
+  agent/queued_sink_test.cpp
   body/replay_body_test.cpp
   body/replay_script_test.cpp
 )
-set(ROBOT_AGENT_TEST_LIBS swarm_controller robot_agent_bodies)
+set(ROBOT_AGENT_TEST_LIBS swarm_controller robot_agent_bodies robot_agent_core)
 
 swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS})
 if(TARGET robot_agent_test)

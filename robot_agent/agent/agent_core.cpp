@@ -1,0 +1,212 @@
+#include "robot_agent/agent/agent_core.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "robot_agent/controller/event_text.h"
+
+namespace swarm::agent {
+
+using wire::AgentState;
+using wire::EventKind;
+
+void ValidateAgentCoreOptions(const AgentCoreOptions& options) {
+  if (!(options.telemetry_rate_hz > 0.0 && options.telemetry_rate_hz <= 100.0)) {
+    throw std::invalid_argument("telemetry_rate_hz = " + std::to_string(options.telemetry_rate_hz) +
+                                ": must be in (0, 100] (one sample per 10 ms tick at most)");
+  }
+}
+
+AgentCore::AgentCore(AgentIdentity identity, AgentCoreOptions options, AgentSink& sink)
+    : identity_(std::move(identity)), options_(options), sink_(sink) {
+  ValidateAgentCoreOptions(options_);
+  telemetry_period_ticks_ =
+      std::max<int64_t>(1, std::llround(1e9 / options_.telemetry_rate_hz / static_cast<double>(controller::kTickNs)));
+}
+
+void AgentCore::Announce() { SetState(state_, ""); }
+
+void AgentCore::SetState(AgentState state, const std::string& message) {
+  state_ = state;
+  wire::AgentStatus s;
+  s.robot_id = identity_.robot_id;
+  s.kind = identity_.kind;
+  s.state = state;
+  s.trial_id = trial_id_;
+  s.dds_vendor = identity_.dds_vendor;
+  s.mocap_subject = identity_.mocap_subject;
+  s.host = identity_.host;
+  s.t_ns = t_ns_;
+  s.overruns = overruns_;
+  s.message = message;
+  overruns_reported_ = overruns_;
+  sink_.PublishStatus(s);
+}
+
+AgentCore::BodyAction AgentCore::HandleCommand(const wire::TrialCommand& c) {
+  if (std::find(c.robot_ids.begin(), c.robot_ids.end(), identity_.robot_id) == c.robot_ids.end()) {
+    return BodyAction::kNone;
+  }
+  if (const auto it = last_seq_.find(c.trial_id); it != last_seq_.end() && c.seq <= it->second) {
+    return BodyAction::kNone;  // re-delivered (transient-local) or out of order
+  }
+  last_seq_[c.trial_id] = c.seq;
+  const bool current = c.trial_id == trial_id_;
+
+  switch (c.action) {
+    case wire::TrialAction::kPrepare:
+      if (fault_latched_ || running()) return BodyAction::kNone;
+      trial_id_ = c.trial_id;
+      t_ns_ = 0;
+      try {
+        controller::Validate(c.params);
+      } catch (const std::invalid_argument& e) {
+        SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": " + e.what());
+        return BodyAction::kNone;
+      }
+      SetState(AgentState::kReady, "");
+      return BodyAction::kNone;
+
+    case wire::TrialAction::kStart: {
+      if (fault_latched_) {
+        SetState(AgentState::kFault, "trial " + c.trial_id + " not started: body or loop failed earlier");
+        return BodyAction::kNone;
+      }
+      BodyAction action = BodyAction::kStartTrial;
+      if (running()) {
+        if (current) return BodyAction::kNone;
+        EndTrial("preempted by trial " + c.trial_id);
+      }
+      trial_id_ = c.trial_id;
+      t_ns_ = 0;
+      try {
+        controller_ = std::make_unique<controller::Controller>(
+            c.params, controller::RobotSeed(c.seed, identity_.robot_id));
+      } catch (const std::invalid_argument& e) {
+        controller_.reset();
+        SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": " + e.what());
+        return BodyAction::kStopMotors;
+      }
+      duration_s_ = c.duration_s;
+      event_seq_ = 0;
+      telemetry_seq_ = 0;
+      overruns_ = 0;
+      last_status_tick_ = 0;
+      SetState(AgentState::kRunning, "");
+      PublishEvent(EventKind::kTrialStart,
+                   "seed=" + std::to_string(controller::RobotSeed(c.seed, identity_.robot_id)));
+      return action;
+    }
+
+    case wire::TrialAction::kStop:
+    case wire::TrialAction::kAbort:
+      if (!current) return BodyAction::kNone;
+      if (running()) {
+        EndTrial(c.action == wire::TrialAction::kStop ? "stop" : "abort");
+        return BodyAction::kStopMotors;
+      }
+      if (state_ == AgentState::kReady) SetState(AgentState::kFinished, "");
+      return BodyAction::kNone;
+  }
+  return BodyAction::kNone;
+}
+
+void AgentCore::EndTrial(const std::string& why) {
+  PublishEvent(EventKind::kTrialStop, why);
+  SetState(AgentState::kFinished, why);
+}
+
+controller::WheelCommand AgentCore::Tick(const controller::SensorFrame& frame, int64_t t_ns, uint32_t overruns) {
+  if (!running()) return {};
+  t_ns_ = t_ns;
+  overruns_ = overruns;
+  const controller::StepOutput out = controller_->Step(frame);
+  for (const controller::Event& e : out.events) PublishControllerEvent(e);
+  const uint64_t tick = controller_->tick();
+  if (tick == 1 || static_cast<int64_t>(tick % static_cast<uint64_t>(telemetry_period_ticks_)) == 0) {
+    PublishTelemetry(frame, out);
+  }
+  // Overruns reach the status too, at most once a second.
+  if (overruns_ != overruns_reported_ && tick - last_status_tick_ >= 100) {
+    last_status_tick_ = tick;
+    SetState(state_, "");
+  }
+  if (duration_s_ > 0.0 && static_cast<double>(t_ns) >= duration_s_ * 1e9) {
+    PublishTelemetry(frame, out);
+    EndTrial("duration");
+    return {};
+  }
+  return out.command;
+}
+
+void AgentCore::Fault(const std::string& message, int64_t t_ns) {
+  fault_latched_ = true;
+  if (running()) {
+    t_ns_ = t_ns;
+    PublishEvent(EventKind::kFault, message);
+  }
+  SetState(AgentState::kFault, message);
+}
+
+void AgentCore::Shutdown(int64_t t_ns) {
+  if (!running()) return;
+  t_ns_ = t_ns;
+  EndTrial("signal");
+}
+
+void AgentCore::PublishEvent(EventKind kind, const std::string& detail) {
+  wire::RobotEvent e;
+  e.robot_id = identity_.robot_id;
+  e.trial_id = trial_id_;
+  e.seq = event_seq_++;
+  e.t_ns = t_ns_;
+  e.kind = kind;
+  if (controller_) {
+    e.pose = controller_->pose_odom();
+    e.memory_size = static_cast<uint32_t>(controller_->memory().size());
+  }
+  e.detail = detail;
+  sink_.PublishEvent(e);
+}
+
+void AgentCore::PublishControllerEvent(const controller::Event& c) {
+  wire::RobotEvent e;
+  e.robot_id = identity_.robot_id;
+  e.trial_id = trial_id_;
+  e.seq = event_seq_++;
+  e.t_ns = t_ns_;
+  e.kind = c.kind;
+  e.pose = c.pose_odom;
+  e.point_x_m = c.point_x_m;
+  e.point_y_m = c.point_y_m;
+  e.obstacle_kind = c.obstacle_kind;
+  e.camera_class = c.camera_class;
+  e.sensor = c.sensor;
+  e.angle_rad = c.angle_rad;
+  e.memory_size = c.memory_size;
+  sink_.PublishEvent(e);
+}
+
+void AgentCore::PublishTelemetry(const controller::SensorFrame& frame, const controller::StepOutput& out) {
+  wire::Telemetry t;
+  t.robot_id = identity_.robot_id;
+  t.trial_id = trial_id_;
+  t.seq = telemetry_seq_++;
+  t.t_ns = t_ns_;
+  t.pose = out.pose_odom;
+  t.fsm_state = out.state;
+  t.ir = frame.ir;
+  t.wheel_left_m_s = out.command.left_m_s;
+  t.wheel_right_m_s = out.command.right_m_s;
+  const controller::CollisionMemory& memory = controller_->collision_memory();
+  t.memory_size = static_cast<uint16_t>(std::min<size_t>(memory.points().size(), UINT16_MAX));
+  t.memory_robot = memory.Count(wire::ObstacleKind::kRobot);
+  t.memory_boundary = memory.Count(wire::ObstacleKind::kBoundary);
+  t.odom_distance_m = controller_->odom_distance_m();
+  t.overruns = overruns_;
+  t.tick = controller_->tick();
+  sink_.PublishTelemetry(t);
+}
+
+}  // namespace swarm::agent

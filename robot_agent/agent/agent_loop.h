@@ -1,0 +1,78 @@
+// The robot agent's fixed-rate control loop: one iteration per 10 ms tick on
+// a monotonic clock with absolute deadlines (deadline_k = t0 + k * 10 ms, so
+// lateness never accumulates into drift; a late tick is caught up by running
+// the next ones without sleeping). An overrun is a tick whose work ended
+// after the next tick's deadline. A body with paces_loop() is not slept for:
+// its Exchange() blocks, and trial time is ticks x 10 ms.
+//
+// Each iteration: trial commands from the mailbox go to AgentCore (START
+// rewinds the body, STOP stops its motors); while a trial runs, the previous
+// command goes to Body::Exchange() and the frame to AgentCore::Tick().
+// Failures stop the motors and latch FAULT: an exception from the body or the
+// controller, or the loop falling more than max_late_ns behind (the robot
+// would be driving blind).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "idl/wire_types.h"
+#include "robot_agent/agent/agent_core.h"
+#include "robot_agent/agent/mailbox.h"
+#include "robot_agent/body/body.h"
+
+namespace swarm::agent {
+
+// Monotonic time, ns, and sleeping until an absolute time on it.
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  virtual int64_t NowNs() = 0;
+  virtual void SleepUntilNs(int64_t t_ns) = 0;
+};
+
+// CLOCK_MONOTONIC with clock_nanosleep(TIMER_ABSTIME).
+class MonotonicClock final : public Clock {
+ public:
+  int64_t NowNs() override;
+  void SleepUntilNs(int64_t t_ns) override;
+};
+
+struct AgentLoopOptions {
+  int64_t period_ns = 10'000'000;      // the thesis's tick
+  int64_t max_late_ns = 250'000'000;   // behind by more than this: FAULT
+};
+
+class AgentLoop {
+ public:
+  AgentLoop(body::Body& body, AgentCore& core, Mailbox<wire::TrialCommand>& commands, Clock& clock,
+            AgentLoopOptions options = {});
+
+  // Iterates until `stop` is set (signal handler). Then stops the motors and
+  // ends a running trial. Returns 0, or 1 if the agent faulted.
+  int Run(const std::atomic<bool>& stop);
+  // One iteration without waiting for its deadline (tests; Run uses it).
+  void Iterate();
+
+  uint32_t overruns() const { return overruns_; }
+  uint64_t iterations() const { return iteration_; }
+  uint64_t trial_ticks() const { return trial_ticks_; }
+
+ private:
+  void Fail(const std::string& message);
+  int64_t TrialTimeNs();
+
+  body::Body& body_;
+  AgentCore& core_;
+  Mailbox<wire::TrialCommand>& commands_;
+  Clock& clock_;
+  AgentLoopOptions options_;
+  controller::WheelCommand command_;
+  int64_t t0_ns_ = 0;            // loop start (deadline origin)
+  int64_t trial_start_ns_ = 0;   // clock time of START
+  uint64_t iteration_ = 0;
+  uint64_t trial_ticks_ = 0;
+  uint32_t overruns_ = 0;
+};
+
+}  // namespace swarm::agent
