@@ -13,7 +13,10 @@
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
+#include <csignal>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -189,6 +192,57 @@ TEST(ViconBridgeDds, ExecutableReplaysCsvToOtherVendor) {
   EXPECT_DOUBLE_EQ(samples[0].y_m, 0.2);
   EXPECT_TRUE(samples[1].occluded);
   EXPECT_EQ(samples[2].frame, 12u);
+}
+
+// The real executable on a live UDP stream: Fast DDS bridge, Cyclone reader;
+// SIGINT ends it cleanly with the final stats line.
+TEST(ViconBridgeDds, ExecutableUdpStreamStatsAndCleanSigint) {
+  int port = 0;
+  {
+    UdpReceiverOptions probe;
+    probe.bind_address = "127.0.0.1";
+    probe.port = 0;
+    port = UdpReceiver(probe).port();  // a free port (released again below)
+  }
+  const auto log = std::filesystem::temp_directory_path() / ("vicon_bridge_udp_" + std::to_string(::getpid()) + ".log");
+  auto sub = Join(dds::Vendor::kCycloneDds, 103);
+  PoseCollector collector;
+  dds::Reader<wire::MocapPose> reader(*sub, collector.Callbacks());
+  const std::string port_text = std::to_string(port);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::FILE* out = std::freopen(log.c_str(), "w", stdout);
+    if (out == nullptr || ::dup2(::fileno(stdout), 2) < 0) ::_exit(126);
+    ::execl(VICON_BRIDGE_EXE, VICON_BRIDGE_EXE, "--source", "udp", "--port", port_text.c_str(), "--bind",
+            "127.0.0.1", "--rate-hz", "200", "--map", "epuck11=epuck-11", "--dds", "fastdds", "--domain", "103",
+            "--stats-period-s", "0.2", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Stream frames until the reader has some (the bridge binds after joining DDS).
+  uint32_t frame = 5000;
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (collector.samples().size() < 20 && std::chrono::steady_clock::now() < end) {
+    Bytes d;
+    d.U32(frame++).U8(1).Object("epuck11", 500, 600, 20, 0, 0, 0);
+    SendTo(port, d.bytes());
+    std::this_thread::sleep_for(5ms);
+  }
+  std::this_thread::sleep_for(300ms);  // at least one periodic stats line
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::ifstream in(log);
+  const std::string output((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(log);
+  ASSERT_GE(collector.samples().size(), 20u) << output;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << output;
+  const auto first = collector.samples().front();
+  EXPECT_EQ(first.subject, "epuck-11");
+  EXPECT_DOUBLE_EQ(first.x_m, 0.5);
+  EXPECT_EQ(first.t_ns, static_cast<int64_t>(first.frame) * 5'000'000);  // 200 Hz
+  EXPECT_NE(output.find("stats window_s="), std::string::npos) << output;
+  EXPECT_NE(output.find("stats final "), std::string::npos) << output;
 }
 
 TEST(ViconBridgeDds, ExecutableRejectsBadCsvNamingFileAndLine) {
