@@ -1,1 +1,34 @@
-# filled by the DDS layer work
+# swarm_dds: the vendor-neutral DDS layer (see README.md).
+# Everyone links `swarm_dds`; vendor libraries and generated code stay private,
+# so no vendor header reaches application code.
+add_library(swarm_dds STATIC topics.cpp participant.cpp)
+target_compile_options(swarm_dds PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm_dds PUBLIC swarm_wire Threads::Threads)
+set_target_properties(swarm_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(SWARM_WITH_FASTDDS)
+  target_sources(swarm_dds PRIVATE fastdds/convert.cpp fastdds/fastdds_participant.cpp)
+  target_compile_definitions(swarm_dds PRIVATE SWARM_WITH_FASTDDS)
+  target_link_libraries(swarm_dds PRIVATE swarm_idl_fastdds)
+endif()
+if(SWARM_WITH_CYCLONEDDS)
+  target_sources(swarm_dds PRIVATE cyclonedds/convert.cpp cyclonedds/cyclonedds_participant.cpp)
+  target_compile_definitions(swarm_dds PRIVATE SWARM_WITH_CYCLONEDDS)
+  target_link_libraries(swarm_dds PRIVATE swarm_idl_cyclone)
+endif()
+
+# Tests: real participants on loopback, DDS domains 10-39 (one per test).
+if(SWARM_BUILD_TESTS)
+  # The writer process the liveliness and config tests start and kill.
+  add_executable(swarm_dds_test_writer dds_test_writer.cpp)
+  target_compile_options(swarm_dds_test_writer PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(swarm_dds_test_writer PRIVATE swarm_dds)
+
+  swarm_add_test(swarm_dds_test
+    SOURCES topics_test.cpp dds_test.cpp
+    LIBS swarm_dds
+    LABELS dds)
+  target_compile_definitions(swarm_dds_test PRIVATE
+    SWARM_DDS_TEST_WRITER="$<TARGET_FILE:swarm_dds_test_writer>")
+  add_dependencies(swarm_dds_test swarm_dds_test_writer)
+endif()

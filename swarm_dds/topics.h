@@ -21,6 +21,9 @@ struct QosSpec {
   History history = History::kKeepLast;
   int32_t depth = 1;                  // per instance, for kKeepLast
   int64_t liveliness_lease_ns = 0;    // 0 = infinite (no liveliness contract)
+  // Reliable only: how long Write() may wait for history space (kKeepAll)
+  // before it gives up and returns false.
+  int64_t max_blocking_ns = 100'000'000;
   bool operator==(const QosSpec&) const = default;
 };
 

@@ -1,0 +1,54 @@
+// Plain (idl/wire_types.h) <-> Cyclone DDS generated C (gen_cyclone/swarm.h)
+// types. Internal to swarm_dds. Every field of every type is converted.
+//
+// ToGen builds a *borrowing* view for dds_write: its char* point into the
+// plain sample's strings, and sequences into `scratch`, so both must outlive
+// the write. Nothing in it is to be freed. FromGen deep-copies.
+#pragma once
+
+#include <vector>
+
+#include "gen_cyclone/swarm.h"
+#include "idl/wire_types.h"
+
+namespace swarm::dds::cyclone {
+
+// Storage for the pointer arrays a borrowing view needs.
+struct Scratch {
+  std::vector<char*> strings;
+};
+
+void ToGen(const wire::Pose2D& in, swarm_msg_Pose2D& out);
+void ToGen(const wire::ControllerParams& in, swarm_msg_ControllerParams& out);
+void ToGen(const wire::TrialCommand& in, swarm_msg_TrialCommand& out, Scratch& scratch);
+void ToGen(const wire::AgentStatus& in, swarm_msg_AgentStatus& out, Scratch& scratch);
+void ToGen(const wire::Telemetry& in, swarm_msg_Telemetry& out, Scratch& scratch);
+void ToGen(const wire::RobotEvent& in, swarm_msg_RobotEvent& out, Scratch& scratch);
+void ToGen(const wire::MocapPose& in, swarm_msg_MocapPose& out, Scratch& scratch);
+void ToGen(const wire::VirtualProximity& in, swarm_msg_VirtualProximity& out, Scratch& scratch);
+void ToGen(const wire::BodySensors& in, swarm_msg_BodySensors& out, Scratch& scratch);
+void ToGen(const wire::BodyCommand& in, swarm_msg_BodyCommand& out, Scratch& scratch);
+
+void FromGen(const swarm_msg_Pose2D& in, wire::Pose2D& out);
+void FromGen(const swarm_msg_ControllerParams& in, wire::ControllerParams& out);
+void FromGen(const swarm_msg_TrialCommand& in, wire::TrialCommand& out);
+void FromGen(const swarm_msg_AgentStatus& in, wire::AgentStatus& out);
+void FromGen(const swarm_msg_Telemetry& in, wire::Telemetry& out);
+void FromGen(const swarm_msg_RobotEvent& in, wire::RobotEvent& out);
+void FromGen(const swarm_msg_MocapPose& in, wire::MocapPose& out);
+void FromGen(const swarm_msg_VirtualProximity& in, wire::VirtualProximity& out);
+void FromGen(const swarm_msg_BodySensors& in, wire::BodySensors& out);
+void FromGen(const swarm_msg_BodyCommand& in, wire::BodyCommand& out);
+
+// The generated C type and its topic descriptor for a plain type.
+template <typename Plain> struct GenOf;
+template <> struct GenOf<wire::TrialCommand> { using Type = swarm_msg_TrialCommand; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_TrialCommand_desc; } };
+template <> struct GenOf<wire::AgentStatus> { using Type = swarm_msg_AgentStatus; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_AgentStatus_desc; } };
+template <> struct GenOf<wire::Telemetry> { using Type = swarm_msg_Telemetry; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_Telemetry_desc; } };
+template <> struct GenOf<wire::RobotEvent> { using Type = swarm_msg_RobotEvent; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_RobotEvent_desc; } };
+template <> struct GenOf<wire::MocapPose> { using Type = swarm_msg_MocapPose; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_MocapPose_desc; } };
+template <> struct GenOf<wire::VirtualProximity> { using Type = swarm_msg_VirtualProximity; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_VirtualProximity_desc; } };
+template <> struct GenOf<wire::BodySensors> { using Type = swarm_msg_BodySensors; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_BodySensors_desc; } };
+template <> struct GenOf<wire::BodyCommand> { using Type = swarm_msg_BodyCommand; static const dds_topic_descriptor_t* Desc() { return &swarm_msg_BodyCommand_desc; } };
+
+}  // namespace swarm::dds::cyclone

@@ -1,0 +1,265 @@
+// Cyclone DDS backend of the swarm_dds interface.
+//
+// Configuration: CYCLONEDDS_URI as usual, or ParticipantOptions::config_file
+// (a file path, a file:// URI or an inline <CycloneDDS> XML string), which is
+// applied to the domain with dds_create_domain before the participant joins.
+#include <dds/dds.h>
+
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "swarm_dds/backend.h"
+#include "swarm_dds/cyclonedds/convert.h"
+
+namespace swarm::dds::detail {
+namespace {
+
+std::string Reason(dds_return_t rc) { return dds_strretcode(rc); }
+
+// Owns a dds_qos_t built from a QosSpec.
+class CycloneQos {
+ public:
+  explicit CycloneQos(const QosSpec& spec) : qos_(dds_create_qos()) {
+    dds_qset_reliability(qos_,
+                         spec.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
+                                                                    : DDS_RELIABILITY_BEST_EFFORT,
+                         spec.max_blocking_ns);
+    dds_qset_durability(qos_, spec.durability == Durability::kTransientLocal ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                             : DDS_DURABILITY_VOLATILE);
+    dds_qset_history(qos_, spec.history == History::kKeepAll ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST,
+                     spec.depth);
+    dds_qset_resource_limits(qos_, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+    if (spec.liveliness_lease_ns > 0) {
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, spec.liveliness_lease_ns);
+    }
+  }
+  ~CycloneQos() { dds_delete_qos(qos_); }
+  CycloneQos(const CycloneQos&) = delete;
+  CycloneQos& operator=(const CycloneQos&) = delete;
+  const dds_qos_t* get() const { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+template <typename Plain>
+class CycloneWriter final : public RawWriter {
+  using Gen = typename cyclone::GenOf<Plain>::Type;
+
+ public:
+  CycloneWriter(dds_entity_t participant, dds_entity_t topic, const QosSpec& spec, const std::string& name) {
+    CycloneQos qos(spec);
+    writer_ = dds_create_writer(participant, topic, qos.get(), nullptr);
+    if (writer_ < 0) throw std::runtime_error("cyclonedds: cannot create writer on " + name + ": " + Reason(writer_));
+  }
+  ~CycloneWriter() override { dds_delete(writer_); }
+
+  bool Write(const void* sample) override {
+    Gen gen{};
+    cyclone::Scratch scratch;
+    cyclone::ToGen(*static_cast<const Plain*>(sample), gen, scratch);
+    return dds_write(writer_, &gen) == DDS_RETCODE_OK;
+  }
+
+  void Unregister(const void* sample) override {
+    Gen gen{};
+    cyclone::Scratch scratch;
+    cyclone::ToGen(*static_cast<const Plain*>(sample), gen, scratch);
+    dds_unregister_instance(writer_, &gen);
+  }
+
+  int MatchedReaders() const override {
+    dds_publication_matched_status_t status{};
+    if (dds_get_publication_matched_status(writer_, &status) != DDS_RETCODE_OK) return 0;
+    return static_cast<int>(status.current_count);
+  }
+
+ private:
+  dds_entity_t writer_ = 0;
+};
+
+template <typename Plain>
+class CycloneReader final : public RawReader {
+  using Gen = typename cyclone::GenOf<Plain>::Type;
+
+ public:
+  CycloneReader(dds_entity_t participant, dds_entity_t topic, const QosSpec& spec, RawReaderCallbacks callbacks,
+                const std::string& name)
+      : callbacks_(std::move(callbacks)) {
+    CycloneQos qos(spec);
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_data_available(listener, &CycloneReader::OnDataAvailable);
+    dds_lset_liveliness_changed(listener, &CycloneReader::OnLivelinessChanged);
+    dds_lset_subscription_matched(listener, &CycloneReader::OnSubscriptionMatched);
+    reader_ = dds_create_reader(participant, topic, qos.get(), listener);
+    dds_delete_listener(listener);
+    if (reader_ < 0) throw std::runtime_error("cyclonedds: cannot create reader on " + name + ": " + Reason(reader_));
+    // Samples may have arrived (transient-local) before the listener could run.
+    Drain(reader_);
+  }
+  // dds_delete waits for a listener callback in progress to return.
+  ~CycloneReader() override { dds_delete(reader_); }
+
+  int MatchedWriters() const override { return matched_.load(); }
+
+ private:
+  static void OnDataAvailable(dds_entity_t reader, void* arg) { static_cast<CycloneReader*>(arg)->Drain(reader); }
+
+  static void OnLivelinessChanged(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
+    auto* self = static_cast<CycloneReader*>(arg);
+    if (self->callbacks_.on_liveliness) {
+      LivelinessChange change;
+      change.alive_count = static_cast<int>(status.alive_count);
+      change.not_alive_count = static_cast<int>(status.not_alive_count);
+      change.alive_delta = status.alive_count_change;
+      self->callbacks_.on_liveliness(change);
+    }
+  }
+
+  static void OnSubscriptionMatched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
+    static_cast<CycloneReader*>(arg)->matched_.store(static_cast<int>(status.current_count));
+  }
+
+  void Drain(dds_entity_t reader) {
+    std::lock_guard<std::mutex> lock(take_mutex_);  // constructor and listener may race
+    constexpr int kBatch = 64;
+    void* samples[kBatch] = {};
+    dds_sample_info_t infos[kBatch];
+    for (;;) {
+      const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);  // loaned
+      if (n <= 0) return;
+      for (int i = 0; i < n; ++i) {
+        const Gen& gen = *static_cast<const Gen*>(samples[i]);
+        if (infos[i].valid_data) {
+          Plain plain;
+          cyclone::FromGen(gen, plain);
+          keys_[infos[i].instance_handle] = KeyOf(plain);
+          if (callbacks_.on_sample) {
+            SampleInfo out;
+            out.source_timestamp_ns = infos[i].source_timestamp;
+            out.receive_ns = RealtimeNowNs();
+            callbacks_.on_sample(&plain, out);
+          }
+        } else if (infos[i].instance_state != DDS_IST_ALIVE) {
+          ReportLost(infos[i].instance_handle);
+        }
+      }
+      dds_return_loan(reader, samples, n);
+      if (n < kBatch) return;
+    }
+  }
+
+  void ReportLost(dds_instance_handle_t handle) {
+    auto it = keys_.find(handle);
+    if (it == keys_.end()) return;  // never saw data for it: nothing to report
+    const std::string key = it->second;
+    keys_.erase(it);
+    if (callbacks_.on_instance_lost) callbacks_.on_instance_lost(key);
+  }
+
+  RawReaderCallbacks callbacks_;
+  dds_entity_t reader_ = 0;
+  std::atomic<int> matched_{0};
+  std::mutex take_mutex_;
+  std::map<dds_instance_handle_t, std::string> keys_;  // guarded by take_mutex_
+};
+
+// Turns ParticipantOptions::config_file into the config string of dds_create_domain.
+std::string ConfigString(const std::string& config) {
+  if (config.empty() || config.front() == '<' || config.find("://") != std::string::npos) return config;
+  if (!std::filesystem::exists(config)) {
+    throw std::runtime_error("cyclonedds: --dds-config file '" + config + "' does not exist");
+  }
+  return "file://" + std::filesystem::absolute(config).string();
+}
+
+class CycloneParticipant final : public Participant {
+ public:
+  explicit CycloneParticipant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+    const auto domain = static_cast<dds_domainid_t>(options.domain_id);
+    if (!options.config_file.empty()) {
+      const std::string config = ConfigString(options.config_file);
+      domain_ = dds_create_domain(domain, config.c_str());
+      // PRECONDITION_NOT_MET: this process already runs the domain (another
+      // participant created it); its configuration stays in force.
+      if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET) {
+        throw std::runtime_error("cyclonedds: cannot create domain " + std::to_string(options.domain_id) +
+                                 " with config '" + options.config_file + "': " + Reason(domain_));
+      }
+      if (domain_ < 0) domain_ = 0;
+    }
+    dds_qos_t* qos = dds_create_qos();
+    if (!options.name.empty()) dds_qset_entity_name(qos, options.name.c_str());
+    participant_ = dds_create_participant(domain, qos, nullptr);
+    dds_delete_qos(qos);
+    if (participant_ < 0) {
+      if (domain_ > 0) dds_delete(domain_);
+      throw std::runtime_error("cyclonedds: cannot create a participant on domain " +
+                               std::to_string(options.domain_id) + ": " + Reason(participant_) +
+                               " (check CYCLONEDDS_URI / --dds-config)");
+    }
+  }
+
+  ~CycloneParticipant() override {
+    dds_delete(participant_);
+    if (domain_ > 0) dds_delete(domain_);
+  }
+
+  Vendor vendor() const override { return Vendor::kCycloneDds; }
+  int domain_id() const override { return domain_id_; }
+
+  std::unique_ptr<RawWriter> CreateRawWriter(TopicId id) override {
+    return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawWriter> {
+      using Plain = typename decltype(tag)::type;
+      return std::make_unique<CycloneWriter<Plain>>(participant_, GetTopic<Plain>(id), Topic(id).qos,
+                                                    std::string(Topic(id).name));
+    });
+  }
+
+  std::unique_ptr<RawReader> CreateRawReader(TopicId id, RawReaderCallbacks callbacks) override {
+    return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawReader> {
+      using Plain = typename decltype(tag)::type;
+      return std::make_unique<CycloneReader<Plain>>(participant_, GetTopic<Plain>(id), Topic(id).qos,
+                                                    std::move(callbacks), std::string(Topic(id).name));
+    });
+  }
+
+ private:
+  template <typename Plain>
+  dds_entity_t GetTopic(TopicId id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(id);
+    if (it != topics_.end()) return it->second;
+    const TopicInfo& info = Topic(id);
+    const dds_topic_descriptor_t* desc = cyclone::GenOf<Plain>::Desc();
+    if (info.type_name != desc->m_typename) {
+      throw std::logic_error("cyclonedds: generated type name " + std::string(desc->m_typename) +
+                             " != " + std::string(info.type_name));
+    }
+    CycloneQos qos(info.qos);
+    const dds_entity_t topic = dds_create_topic(participant_, desc, std::string(info.name).c_str(), qos.get(), nullptr);
+    if (topic < 0) {
+      throw std::runtime_error("cyclonedds: cannot create topic " + std::string(info.name) + ": " + Reason(topic));
+    }
+    topics_.emplace(id, topic);
+    return topic;
+  }
+
+  int domain_id_;
+  dds_entity_t domain_ = 0;
+  dds_entity_t participant_ = 0;
+  std::mutex mutex_;
+  std::map<TopicId, dds_entity_t> topics_;
+};
+
+}  // namespace
+
+std::unique_ptr<Participant> CreateCycloneDdsParticipant(const ParticipantOptions& options) {
+  return std::make_unique<CycloneParticipant>(options);
+}
+
+}  // namespace swarm::dds::detail

@@ -1,0 +1,413 @@
+// swarm_dds tests: real participants on loopback, one DDS domain per test
+// (10-39, this component's range) so ctest can run them in parallel.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "swarm_dds/dds_test_util.h"
+#include "swarm_dds/participant.h"
+
+namespace swarm::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::Collector;
+using Clock = std::chrono::steady_clock;
+
+constexpr Vendor kFast = Vendor::kFastDds;
+constexpr Vendor kCyclone = Vendor::kCycloneDds;
+
+std::unique_ptr<Participant> Make(Vendor vendor, int domain, const std::string& name = "swarm_dds_test") {
+  ParticipantOptions options;
+  options.vendor = vendor;
+  options.domain_id = domain;
+  options.name = name;
+  return Participant::Create(options);
+}
+
+// Writes `sample` until the reader has it (best-effort topics may drop the
+// first samples while discovery completes), then checks every field.
+template <typename T>
+void ExpectDelivered(Participant& writer_side, Participant& reader_side, const T& sample) {
+  SCOPED_TRACE(std::string(Topic(TopicOf<T>::kId).name));
+  Collector<T> collector(reader_side);
+  Writer<T> writer(writer_side);
+  const auto deadline = Clock::now() + 30s;
+  do {
+    ASSERT_TRUE(writer.Write(sample));
+  } while (!collector.WaitForSamples(1, 100ms) && Clock::now() < deadline);
+  const std::vector<T> got = collector.samples();
+  ASSERT_FALSE(got.empty()) << "nothing received";
+  EXPECT_EQ(got.front(), sample);
+}
+
+void ExpectEveryTypeDelivered(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  auto w = Make(writer_vendor, domain, "writer");
+  auto r = writer_vendor == reader_vendor ? nullptr : Make(reader_vendor, domain, "reader");
+  Participant& rp = r ? *r : *w;
+  ExpectDelivered(*w, rp, testing::MakeTrialCommand(1));
+  ExpectDelivered(*w, rp, testing::MakeAgentStatus(2));
+  ExpectDelivered(*w, rp, testing::MakeTelemetry(3));
+  ExpectDelivered(*w, rp, testing::MakeRobotEvent(4));
+  ExpectDelivered(*w, rp, testing::MakeMocapPose(5));
+  ExpectDelivered(*w, rp, testing::MakeVirtualProximity(6));
+  ExpectDelivered(*w, rp, testing::MakeBodySensors(7));
+  ExpectDelivered(*w, rp, testing::MakeBodyCommand(8));
+}
+
+TEST(Vendor, ParsesNamesAndRejectsOthers) {
+  EXPECT_EQ(ParseVendor("fastdds"), kFast);
+  EXPECT_EQ(ParseVendor("cyclonedds"), kCyclone);
+  EXPECT_EQ(VendorName(kFast), "fastdds");
+  EXPECT_EQ(VendorName(kCyclone), "cyclonedds");
+  try {
+    ParseVendor("opendds");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("opendds"), std::string::npos);
+  }
+}
+
+TEST(Participant, RejectsBadDomainId) {
+  ParticipantOptions options;
+  options.domain_id = 300;
+  EXPECT_THROW(Participant::Create(options), std::invalid_argument);
+}
+
+TEST(Participant, ReportsVendorAndDomain) {
+  auto f = Make(kFast, 38);
+  auto c = Make(kCyclone, 38);
+  EXPECT_EQ(f->vendor(), kFast);
+  EXPECT_EQ(c->vendor(), kCyclone);
+  EXPECT_EQ(f->domain_id(), 38);
+  EXPECT_EQ(c->domain_id(), 38);
+}
+
+// Participants in one process use the shared participant plus a second one
+// for a different vendor; samples cross the vendors over UDP on loopback.
+TEST(RoundTrip, FastDdsEveryType) { ExpectEveryTypeDelivered(kFast, kFast, 10); }
+TEST(RoundTrip, CycloneDdsEveryType) { ExpectEveryTypeDelivered(kCyclone, kCyclone, 11); }
+TEST(CrossVendor, FastToCycloneEveryType) { ExpectEveryTypeDelivered(kFast, kCyclone, 12); }
+TEST(CrossVendor, CycloneToFastEveryType) { ExpectEveryTypeDelivered(kCyclone, kFast, 13); }
+
+// A reader created after the command was written still receives it.
+void ExpectLateJoinerGetsTrial(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  auto w = Make(writer_vendor, domain, "gs");
+  Writer<wire::TrialCommand> writer(*w);
+  const wire::TrialCommand old_command = testing::MakeTrialCommand(1);
+  wire::TrialCommand command = testing::MakeTrialCommand(1);
+  command.seq += 1;  // keep-last 1: only the newest of the trial is kept
+  ASSERT_TRUE(writer.Write(old_command));
+  ASSERT_TRUE(writer.Write(command));
+  auto r = Make(reader_vendor, domain, "late_agent");
+  Collector<wire::TrialCommand> late(*r);
+  ASSERT_TRUE(late.WaitForSamples(1, 30s));
+  EXPECT_EQ(late.samples().front(), command);
+}
+
+TEST(TransientLocal, LateJoinerGetsTrialFastToFast) { ExpectLateJoinerGetsTrial(kFast, kFast, 14); }
+TEST(TransientLocal, LateJoinerGetsTrialCycloneToCyclone) { ExpectLateJoinerGetsTrial(kCyclone, kCyclone, 15); }
+TEST(TransientLocal, LateJoinerGetsTrialFastToCyclone) { ExpectLateJoinerGetsTrial(kFast, kCyclone, 16); }
+TEST(TransientLocal, LateJoinerGetsTrialCycloneToFast) { ExpectLateJoinerGetsTrial(kCyclone, kFast, 17); }
+
+// Reliable keep-all: a burst of 10,000 events arrives complete and in order.
+void ExpectEventBurst(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  constexpr int kEvents = 10'000;
+  auto w = Make(writer_vendor, domain, "agent");
+  auto r = Make(reader_vendor, domain, "recorder");
+  Collector<wire::RobotEvent> collector(*r);
+  Writer<wire::RobotEvent> writer(*w);
+  const auto deadline = Clock::now() + 30s;
+  while ((writer.MatchedReaders() < 1 || collector.reader().MatchedWriters() < 1) && Clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_GE(writer.MatchedReaders(), 1);
+  for (int i = 0; i < kEvents; ++i) {
+    ASSERT_TRUE(writer.Write(testing::MakeRobotEvent(i))) << "event " << i;
+  }
+  ASSERT_TRUE(collector.WaitForSamples(kEvents, 120s)) << "got " << collector.samples().size();
+  const std::vector<wire::RobotEvent> got = collector.samples();
+  ASSERT_EQ(got.size(), static_cast<size_t>(kEvents));
+  for (int i = 0; i < kEvents; ++i) {
+    ASSERT_EQ(got[i].seq, static_cast<uint32_t>(i)) << "out of order or lost at " << i;
+  }
+  EXPECT_EQ(got.back(), testing::MakeRobotEvent(kEvents - 1));
+}
+
+TEST(EventBurst, TenThousandFastToCyclone) { ExpectEventBurst(kFast, kCyclone, 18); }
+TEST(EventBurst, TenThousandCycloneToFast) { ExpectEventBurst(kCyclone, kFast, 19); }
+TEST(EventBurst, TenThousandFastToFast) { ExpectEventBurst(kFast, kFast, 20); }
+TEST(EventBurst, TenThousandCycloneToCyclone) { ExpectEventBurst(kCyclone, kCyclone, 21); }
+
+// --- the writer process --------------------------------------------------
+
+// A child process running swarm_dds_test_writer; killed when destroyed.
+class WriterProcess {
+ public:
+  WriterProcess(Vendor vendor, int domain, const std::string& robot_id, const std::string& config = "",
+                std::vector<std::pair<std::string, std::string>> env = {}) {
+    int out[2];
+    if (pipe(out) != 0) throw std::runtime_error("pipe");
+    pid_ = fork();
+    if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the test
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+      close(out[1]);
+      for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
+      std::vector<std::string> args = {SWARM_DDS_TEST_WRITER, "--vendor", std::string(VendorName(vendor)),
+                                        "--domain", std::to_string(domain), "--robot-id", robot_id};
+      if (!config.empty()) {
+        args.push_back("--config");
+        args.push_back(config);
+      }
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(out[1]);
+    stdout_fd_ = out[0];
+  }
+  ~WriterProcess() {
+    Kill();
+    close(stdout_fd_);
+  }
+
+  // Waits for the child's "ready" line; false if it exited first.
+  bool WaitReady() {
+    char buf[64];
+    std::string text;
+    ssize_t n;
+    while ((n = read(stdout_fd_, buf, sizeof(buf))) > 0) {
+      text.append(buf, static_cast<size_t>(n));
+      if (text.find("ready") != std::string::npos) return true;
+    }
+    return false;
+  }
+  void Kill() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+    }
+  }
+  // Waits for the child to exit by itself; returns its exit code.
+  int Wait() {
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int stdout_fd_ = -1;
+};
+
+// Killing the writer process is seen by the reader within 2 s, both as a
+// liveliness change and as the loss of its status instance.
+void ExpectKilledWriterReported(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  auto r = Make(reader_vendor, domain, "ground_station");
+  Collector<wire::AgentStatus> status(*r);
+  WriterProcess child(writer_vendor, domain, "doomed");
+  ASSERT_TRUE(child.WaitReady());
+  ASSERT_TRUE(status.WaitUntil([&] {
+    return !status.samples_locked().empty() && !status.liveliness_locked().empty() &&
+           status.liveliness_locked().back().alive_count >= 1;
+  }, 30s)) << "writer process never seen alive";
+  EXPECT_EQ(status.samples().front().robot_id, "doomed");
+
+  const auto t0 = Clock::now();
+  child.Kill();
+  const bool seen = status.WaitUntil([&] { return status.liveliness_locked().back().alive_count == 0; }, 10s);
+  const auto elapsed = Clock::now() - t0;
+  ASSERT_TRUE(seen) << "loss never reported";
+  EXPECT_LT(elapsed, 2s) << "reported after " << std::chrono::duration<double>(elapsed).count() << " s";
+  EXPECT_GE(status.liveliness().back().not_alive_count, 1);
+  EXPECT_TRUE(status.WaitUntil([&] { return !status.lost_locked().empty(); }, 2s)) << "no on_instance_lost";
+  if (!status.lost().empty()) {
+    EXPECT_EQ(status.lost().front(), "doomed");
+  }
+}
+
+TEST(Liveliness, KilledFastDdsWriterSeenByFastDds) { ExpectKilledWriterReported(kFast, kFast, 22); }
+TEST(Liveliness, KilledCycloneWriterSeenByCyclone) { ExpectKilledWriterReported(kCyclone, kCyclone, 23); }
+TEST(Liveliness, KilledFastDdsWriterSeenByCyclone) { ExpectKilledWriterReported(kFast, kCyclone, 24); }
+TEST(Liveliness, KilledCycloneWriterSeenByFastDds) { ExpectKilledWriterReported(kCyclone, kFast, 25); }
+
+// A writer on one domain is not seen on another; a reader on the writer's own
+// domain is the control that the writer did publish.
+TEST(Isolation, OtherDomainSeesNothing) {
+  auto fast_a = Make(kFast, 26);
+  auto cyclone_a = Make(kCyclone, 26);
+  auto fast_b = Make(kFast, 27);
+  auto cyclone_b = Make(kCyclone, 27);
+  Collector<wire::Telemetry> fast_same(*fast_a);
+  Collector<wire::Telemetry> cyclone_same(*cyclone_a);
+  Collector<wire::Telemetry> fast_other(*fast_b);
+  Collector<wire::Telemetry> cyclone_other(*cyclone_b);
+  Writer<wire::Telemetry> fast_writer(*fast_a);
+  Writer<wire::Telemetry> cyclone_writer(*cyclone_a);
+  const auto deadline = Clock::now() + 30s;
+  for (int i = 0; Clock::now() < deadline; ++i) {
+    fast_writer.Write(testing::MakeTelemetry(i));
+    cyclone_writer.Write(testing::MakeTelemetry(i));
+    // Both vendors on domain A heard both writers plenty of times.
+    if (fast_same.samples().size() >= 100 && cyclone_same.samples().size() >= 100) break;
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_GE(fast_same.samples().size(), 100u);
+  ASSERT_GE(cyclone_same.samples().size(), 100u);
+  EXPECT_EQ(fast_other.samples().size(), 0u);
+  EXPECT_EQ(cyclone_other.samples().size(), 0u);
+  EXPECT_EQ(fast_other.reader().MatchedWriters(), 0);
+  EXPECT_EQ(cyclone_other.reader().MatchedWriters(), 0);
+}
+
+// Unregistering an instance reaches the reader as on_instance_lost(key).
+// Within one vendor only: across vendors the unregister message does not
+// interoperate (Fast DDS 2.9 sends only an MD5 key hash, which Cyclone cannot
+// map back to a key; Cyclone sends no key hash, which Fast DDS requires).
+void ExpectUnregisterReported(Vendor vendor, int domain) {
+  auto p = Make(vendor, domain, "agent");
+  Collector<wire::AgentStatus> collector(*p);
+  Writer<wire::AgentStatus> writer(*p);
+  const wire::AgentStatus status = testing::MakeAgentStatus(5);
+  ASSERT_TRUE(writer.Write(status));
+  ASSERT_TRUE(collector.WaitForSamples(1, 30s));
+  writer.Unregister(status);
+  ASSERT_TRUE(collector.WaitUntil([&] { return !collector.lost_locked().empty(); }, 30s));
+  EXPECT_EQ(collector.lost().front(), status.robot_id);
+}
+
+TEST(InstanceLost, UnregisterFastDds) { ExpectUnregisterReported(kFast, 30); }
+TEST(InstanceLost, UnregisterCyclone) { ExpectUnregisterReported(kCyclone, 31); }
+
+// A writer that goes away cleanly (agent shutdown) is reported as the loss of
+// its instances, across vendors too.
+void ExpectWriterGoneReported(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  auto w = Make(writer_vendor, domain, "agent");
+  auto r = Make(reader_vendor, domain, "gs");
+  Collector<wire::AgentStatus> collector(*r);
+  auto writer = std::make_unique<Writer<wire::AgentStatus>>(*w);
+  const wire::AgentStatus status = testing::MakeAgentStatus(6);
+  ASSERT_TRUE(writer->Write(status));
+  ASSERT_TRUE(collector.WaitForSamples(1, 30s));
+  writer.reset();
+  ASSERT_TRUE(collector.WaitUntil([&] { return !collector.lost_locked().empty(); }, 30s));
+  EXPECT_EQ(collector.lost().front(), status.robot_id);
+}
+
+TEST(InstanceLost, WriterGoneFastToCyclone) { ExpectWriterGoneReported(kFast, kCyclone, 32); }
+TEST(InstanceLost, WriterGoneCycloneToFast) { ExpectWriterGoneReported(kCyclone, kFast, 33); }
+
+// --- vendor configuration passthrough --------------------------------------
+
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A Fast DDS profile that keeps only the shared-memory transport. Its
+// participant can no longer reach Cyclone DDS (UDP only), so a Cyclone reader
+// that hears an unconfigured writer process on the same domain must not hear
+// the configured one. (Whether a default Fast DDS participant still finds it
+// over shared memory varies, so that is not checked.)
+constexpr const char* kFastShmOnly = R"(<?xml version="1.0" encoding="UTF-8" ?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <transport_descriptors>
+    <transport_descriptor><transport_id>shm</transport_id><type>SHM</type></transport_descriptor>
+  </transport_descriptors>
+  <participant profile_name="shm_only" is_default_profile="true">
+    <rtps>
+      <userTransports><transport_id>shm</transport_id></userTransports>
+      <useBuiltinTransports>false</useBuiltinTransports>
+    </rtps>
+  </participant>
+</profiles>
+)";
+
+bool HasRobot(const std::vector<wire::AgentStatus>& samples, const std::string& id) {
+  for (const auto& s : samples) {
+    if (s.robot_id == id) return true;
+  }
+  return false;
+}
+
+void ExpectFastShmOnlyApplied(int domain, const std::string& config,
+                              std::vector<std::pair<std::string, std::string>> env) {
+  auto cyclone = Make(kCyclone, domain);
+  Collector<wire::AgentStatus> cyclone_reader(*cyclone);
+  {
+    WriterProcess control(kFast, domain, "control");
+    ASSERT_TRUE(control.WaitReady());
+    ASSERT_TRUE(cyclone_reader.WaitUntil([&] { return HasRobot(cyclone_reader.samples_locked(), "control"); }, 30s));
+  }
+  WriterProcess configured(kFast, domain, "configured", config, std::move(env));
+  ASSERT_TRUE(configured.WaitReady());
+  // Grace period in which an unconfigured writer would have been heard.
+  EXPECT_FALSE(cyclone_reader.WaitUntil([&] { return HasRobot(cyclone_reader.samples_locked(), "configured"); }, 3s));
+}
+
+TEST(Config, FastDdsConfigFileIsApplied) {
+  ExpectFastShmOnlyApplied(34, WriteTempFile("swarm_dds_shm_only.xml", kFastShmOnly), {});
+}
+
+TEST(Config, FastDdsProfilesEnvIsApplied) {
+  ExpectFastShmOnlyApplied(35, "",
+                           {{"FASTRTPS_DEFAULT_PROFILES_FILE", WriteTempFile("swarm_dds_shm_env.xml", kFastShmOnly)}});
+}
+
+// A Cyclone configuration naming an interface that does not exist makes the
+// participant fail: proof the configuration is read.
+constexpr const char* kCycloneBadInterface = R"(<?xml version="1.0" encoding="UTF-8" ?>
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain id="any"><General><Interfaces><NetworkInterface name="no_such_nic0"/></Interfaces></General></Domain>
+</CycloneDDS>
+)";
+
+TEST(Config, CycloneConfigFileIsApplied) {
+  const std::string path = WriteTempFile("swarm_dds_bad_nic.xml", kCycloneBadInterface);
+  WriterProcess child(kCyclone, 36, "x", path);
+  EXPECT_EQ(child.Wait(), 2);
+}
+
+TEST(Config, CycloneUriEnvIsApplied) {
+  const std::string path = WriteTempFile("swarm_dds_bad_nic_env.xml", kCycloneBadInterface);
+  WriterProcess child(kCyclone, 37, "x", "", {{"CYCLONEDDS_URI", "file://" + path}});
+  EXPECT_EQ(child.Wait(), 2);
+}
+
+TEST(Config, MissingConfigFileNamesIt) {
+  for (Vendor v : {kFast, kCyclone}) {
+    ParticipantOptions options;
+    options.vendor = v;
+    options.domain_id = 39;
+    options.config_file = "/nonexistent/swarm.xml";
+    try {
+      Participant::Create(options);
+      ADD_FAILURE() << "no throw for " << VendorName(v);
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("/nonexistent/swarm.xml"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarm::dds

@@ -1,0 +1,216 @@
+// Test helpers for swarm_dds tests and the test writer process: samples with
+// every field set to a non-default value, and a reader that collects samples.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "swarm_dds/participant.h"
+
+namespace swarm::dds::testing {
+
+// Every field differs from its default, so a field dropped by a conversion
+// fails operator==. `i` varies the values.
+inline wire::Pose2D MakePose(int i) { return {1.25 + i, -2.5 - i, 0.75}; }
+
+inline wire::TrialCommand MakeTrialCommand(int i = 0) {
+  wire::TrialCommand s;
+  s.trial_id = "trial-" + std::to_string(i);
+  s.action = wire::TrialAction::kStart;
+  s.seq = 7 + i;
+  s.t_ns = 1'700'000'000'123'456'789 + i;
+  wire::ControllerParams& p = s.params;
+  p.rho = 0.91;
+  p.dead_band_rad = 0.11;
+  p.step_lambda_m = 0.21;
+  p.step_min_m = 0.031;
+  p.step_max_m = 0.61;
+  p.turn_rate_rad_s = 1.9;
+  p.speed_m_s = 0.13;
+  p.ir_threshold = 321;
+  p.debounce_ticks = 6;
+  p.camera_timeout_ticks = 77;
+  p.detect_range_m = 0.041;
+  p.robot_radius_m = 0.036;
+  p.impact_range_m = 0.17;
+  p.memory_time_s = 99.5;
+  p.repel_method = wire::RepelMethod::kSensorTable;
+  p.turn_back_jitter_rad = 0.44;
+  p.random_range_width_rad = 1.33;
+  p.braitenberg_gain = 0.00031;
+  p.banned_repel_boundary = true;
+  p.collision_offset = wire::CollisionOffset::kAppendix;
+  p.odometry = wire::OdometryMode::kEncoder;
+  p.wheel_radius_m = 0.0211;
+  p.axle_m = 0.0544;
+  p.steps_per_rev = 1234;
+  s.robot_ids = {"epuck-1", "epuck-2", "sim-3"};
+  s.seed = 0xdeadbeefcafe0000ULL + i;
+  s.duration_s = 300.5;
+  return s;
+}
+
+inline wire::AgentStatus MakeAgentStatus(int i = 0) {
+  wire::AgentStatus s;
+  s.robot_id = "epuck-" + std::to_string(i);
+  s.kind = wire::AgentKind::kSim;
+  s.state = wire::AgentState::kFault;
+  s.trial_id = "trial-x";
+  s.dds_vendor = "cyclonedds";
+  s.mocap_subject = "subject-9";
+  s.host = "host.example";
+  s.t_ns = 5'000'000'001 + i;
+  s.overruns = 42;
+  s.message = "motor stalled: left wheel";
+  return s;
+}
+
+inline wire::Telemetry MakeTelemetry(int i = 0) {
+  wire::Telemetry s;
+  s.robot_id = "epuck-" + std::to_string(i % 5);
+  s.trial_id = "trial-t";
+  s.seq = 1000 + i;
+  s.t_ns = 123'456'789 + i;
+  s.pose = MakePose(i);
+  s.fsm_state = wire::FsmState::kRepelMove;
+  s.ir = {1, 2, 3, 4, 5, 6, 7, static_cast<uint16_t>(4000 + i % 10)};
+  s.wheel_left_m_s = 0.051;
+  s.wheel_right_m_s = -0.052;
+  s.memory_size = 11;
+  s.memory_robot = 4;
+  s.memory_boundary = 7;
+  s.odom_distance_m = 12.75;
+  s.overruns = 3;
+  s.tick = 98'765 + i;
+  return s;
+}
+
+inline wire::RobotEvent MakeRobotEvent(int i = 0) {
+  wire::RobotEvent s;
+  s.robot_id = "epuck-7";
+  s.trial_id = "trial-e";
+  s.seq = static_cast<uint32_t>(i);
+  s.t_ns = 777'000'000 + i;
+  s.kind = wire::EventKind::kRepelBanned;
+  s.pose = MakePose(i);
+  s.point_x_m = 0.33;
+  s.point_y_m = -0.44;
+  s.obstacle_kind = wire::ObstacleKind::kBoundary;
+  s.camera_class = wire::CameraClass::kNeither;
+  s.sensor = 6;
+  s.angle_rad = -1.23;
+  s.memory_size = 5;
+  s.detail = "event " + std::to_string(i);
+  return s;
+}
+
+inline wire::MocapPose MakeMocapPose(int i = 0) {
+  wire::MocapPose s;
+  s.subject = "epuck_marker_" + std::to_string(i);
+  s.frame = 123'456 + i;
+  s.t_ns = 9'000'000'000 + i;
+  s.x_m = 1.5;
+  s.y_m = -0.5;
+  s.z_m = 0.02;
+  s.qx = 0.1;
+  s.qy = 0.2;
+  s.qz = 0.3;
+  s.qw = 0.9;
+  s.occluded = true;
+  return s;
+}
+
+inline wire::VirtualProximity MakeVirtualProximity(int i = 0) {
+  wire::VirtualProximity s;
+  s.robot_id = "epuck-" + std::to_string(i);
+  s.t_ns = 555 + i;
+  s.ir = {10, 20, 30, 40, 50, 60, 70, 80};
+  return s;
+}
+
+inline wire::BodySensors MakeBodySensors(int i = 0) {
+  wire::BodySensors s;
+  s.robot_id = "sim-" + std::to_string(i);
+  s.tick = 4242 + i;
+  s.t_ns = 42'420'000 + i;
+  s.ir = {900, 800, 700, 600, 500, 400, 300, 200};
+  s.camera_class = wire::CameraClass::kRobot;
+  s.steps_left = -1234;
+  s.steps_right = 5678;
+  return s;
+}
+
+inline wire::BodyCommand MakeBodyCommand(int i = 0) {
+  wire::BodyCommand s;
+  s.robot_id = "sim-" + std::to_string(i);
+  s.tick = 4243 + i;
+  s.wheel_left_m_s = 0.1;
+  s.wheel_right_m_s = -0.1;
+  s.camera_request = true;
+  return s;
+}
+
+// Collects the samples, lost keys and liveliness changes of one Reader<T>.
+template <typename T>
+class Collector {
+ public:
+  Collector(Participant& participant)
+      : reader_(participant, ReaderCallbacks<T>{
+                                 [this](const T& s, const SampleInfo&) {
+                                   std::lock_guard<std::mutex> lock(mutex_);
+                                   samples_.push_back(s);
+                                   cv_.notify_all();
+                                 },
+                                 [this](const std::string& key) {
+                                   std::lock_guard<std::mutex> lock(mutex_);
+                                   lost_.push_back(key);
+                                   cv_.notify_all();
+                                 },
+                                 [this](const LivelinessChange& c) {
+                                   std::lock_guard<std::mutex> lock(mutex_);
+                                   liveliness_.push_back(c);
+                                   cv_.notify_all();
+                                 }}) {}
+
+  // Waits until `pred(*this)` holds (checked under the lock) or the timeout.
+  template <typename Pred>
+  bool WaitUntil(Pred pred, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, timeout, [&] { return pred(); });
+  }
+  bool WaitForSamples(size_t n, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    return WaitUntil([&] { return samples_.size() >= n; }, timeout);
+  }
+
+  std::vector<T> samples() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_;
+  }
+  std::vector<std::string> lost() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return lost_;
+  }
+  std::vector<LivelinessChange> liveliness() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return liveliness_;
+  }
+  // Unlocked views for WaitUntil predicates.
+  const std::vector<T>& samples_locked() const { return samples_; }
+  const std::vector<std::string>& lost_locked() const { return lost_; }
+  const std::vector<LivelinessChange>& liveliness_locked() const { return liveliness_; }
+
+  Reader<T>& reader() { return reader_; }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<T> samples_;
+  std::vector<std::string> lost_;
+  std::vector<LivelinessChange> liveliness_;
+  Reader<T> reader_;  // last: destroyed first, so callbacks never see dead members
+};
+
+}  // namespace swarm::dds::testing

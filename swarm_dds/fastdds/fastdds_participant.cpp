@@ -1,0 +1,302 @@
+// Fast DDS backend of the swarm_dds interface.
+//
+// Transports: Fast DDS's defaults (shared memory + UDPv4) unless a profiles
+// file says otherwise. Shared memory only reaches other Fast DDS processes;
+// Cyclone DDS peers on the same host are reached over UDPv4, which stays on.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "swarm_dds/backend.h"
+#include "swarm_dds/fastdds/convert.h"
+
+namespace swarm::dds::detail {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+Duration_t ToDuration(int64_t ns) {
+  return Duration_t(static_cast<int32_t>(ns / 1'000'000'000), static_cast<uint32_t>(ns % 1'000'000'000));
+}
+
+// Applies the vendor-neutral QosSpec to a writer or reader QoS (same fields).
+constexpr int64_t kHeartbeatPeriodNs = 100'000'000;
+
+template <typename Qos>
+void ApplyQos(const QosSpec& spec, Qos& qos) {
+  qos.reliability().kind = spec.reliability == Reliability::kReliable ? fdds::RELIABLE_RELIABILITY_QOS
+                                                                      : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = ToDuration(spec.max_blocking_ns);
+  qos.durability().kind = spec.durability == Durability::kTransientLocal ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                                         : fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = spec.history == History::kKeepAll ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = spec.depth;
+  // Fast DDS defaults to 10 instances, which a swarm of robots exceeds. In
+  // Fast DDS 2.9, 0 means unlimited here; LENGTH_UNLIMITED (-1) makes every
+  // write of a keyed type fail.
+  qos.resource_limits().max_samples = 0;
+  qos.resource_limits().max_instances = 0;
+  qos.resource_limits().max_samples_per_instance = 0;
+  if (spec.liveliness_lease_ns > 0) {
+    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = ToDuration(spec.liveliness_lease_ns);
+    // Fast DDS asserts automatic liveliness at this period (must be < lease).
+    qos.liveliness().announcement_period = ToDuration(spec.liveliness_lease_ns / 4);
+  }
+}
+
+template <typename Plain>
+class FastWriter final : public RawWriter {
+  using Gen = typename fast::GenOf<Plain>::Type;
+
+ public:
+  FastWriter(fdds::Publisher* publisher, fdds::Topic* topic, const QosSpec& spec) : publisher_(publisher) {
+    fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
+    ApplyQos(spec, qos);
+    // Fast DDS heartbeats every 3 s by default: a sample that reached a reader
+    // before that reader matched the writer would wait up to 3 s for repair
+    // (Cyclone drops data from writers it has not matched yet).
+    qos.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriodNs);
+    writer_ = publisher->create_datawriter(topic, qos);
+    if (writer_ == nullptr) {
+      throw std::runtime_error("fastdds: cannot create writer on " + topic->get_name());
+    }
+  }
+  ~FastWriter() override { publisher_->delete_datawriter(writer_); }
+
+  bool Write(const void* sample) override {
+    Gen gen;
+    fast::ToGen(*static_cast<const Plain*>(sample), gen);
+    return writer_->write(&gen);
+  }
+
+  void Unregister(const void* sample) override {
+    Gen gen;
+    fast::ToGen(*static_cast<const Plain*>(sample), gen);
+    writer_->unregister_instance(&gen, fdds::HANDLE_NIL);
+  }
+
+  int MatchedReaders() const override {
+    fdds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  fdds::Publisher* publisher_;
+  fdds::DataWriter* writer_ = nullptr;
+};
+
+template <typename Plain>
+class FastReader final : public RawReader, private fdds::DataReaderListener {
+  using Gen = typename fast::GenOf<Plain>::Type;
+
+ public:
+  FastReader(fdds::Subscriber* subscriber, fdds::Topic* topic, const QosSpec& spec,
+             RawReaderCallbacks callbacks)
+      : subscriber_(subscriber), callbacks_(std::move(callbacks)) {
+    fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
+    ApplyQos(spec, qos);
+    reader_ = subscriber->create_datareader(topic, qos, this, fdds::StatusMask::all());
+    if (reader_ == nullptr) {
+      throw std::runtime_error("fastdds: cannot create reader on " + topic->get_name());
+    }
+  }
+  ~FastReader() override {
+    reader_->set_listener(nullptr);
+    subscriber_->delete_datareader(reader_);
+  }
+
+  int MatchedWriters() const override { return matched_.load(); }
+
+ private:
+  void on_data_available(fdds::DataReader* reader) override {
+    Gen gen;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&gen, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        Plain plain;
+        fast::FromGen(gen, plain);
+        {
+          std::lock_guard<std::mutex> lock(instances_mutex_);
+          instances_[info.instance_handle] = Instance{KeyOf(plain), info.publication_handle};
+        }
+        if (callbacks_.on_sample) {
+          SampleInfo out;
+          out.source_timestamp_ns = info.source_timestamp.to_ns();
+          out.receive_ns = RealtimeNowNs();
+          callbacks_.on_sample(&plain, out);
+        }
+      } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
+        ReportLost([&](const fdds::InstanceHandle_t& instance, const Instance&) {
+          return instance == info.instance_handle;
+        });
+      }
+    }
+  }
+
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+    matched_.store(status.current_count);
+    if (status.current_count_change < 0) ReportLostOfWriter(status.last_publication_handle);
+  }
+
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
+    if (callbacks_.on_liveliness) {
+      LivelinessChange change;
+      change.alive_count = status.alive_count;
+      change.not_alive_count = status.not_alive_count;
+      change.alive_delta = status.alive_count_change;
+      callbacks_.on_liveliness(change);
+    }
+    if (status.not_alive_count_change > 0) ReportLostOfWriter(status.last_publication_handle);
+  }
+
+  // Fast DDS 2.9 marks instances NOT_ALIVE_NO_WRITERS when their writer
+  // loses liveliness or goes away, but delivers no sample for it (Cyclone
+  // does). So the reader remembers each instance's last writer and reports
+  // the writer's instances itself.
+  void ReportLostOfWriter(const fdds::InstanceHandle_t& writer) {
+    ReportLost([&](const fdds::InstanceHandle_t&, const Instance& i) { return i.writer == writer; });
+  }
+
+  template <typename Pred>
+  void ReportLost(Pred pred) {
+    std::vector<std::string> lost;
+    {
+      std::lock_guard<std::mutex> lock(instances_mutex_);
+      for (auto it = instances_.begin(); it != instances_.end();) {
+        if (pred(it->first, it->second)) {
+          lost.push_back(it->second.key);
+          it = instances_.erase(it);
+        } else {
+          ++it;
+        }
+      }
+    }
+    if (callbacks_.on_instance_lost) {
+      for (const std::string& key : lost) callbacks_.on_instance_lost(key);
+    }
+  }
+
+  struct Instance {
+    std::string key;
+    fdds::InstanceHandle_t writer;  // publication handle of the last sample's writer
+  };
+
+  fdds::Subscriber* subscriber_;
+  RawReaderCallbacks callbacks_;
+  fdds::DataReader* reader_ = nullptr;
+  std::atomic<int> matched_{0};
+  std::mutex instances_mutex_;
+  std::map<fdds::InstanceHandle_t, Instance> instances_;  // instances seen alive
+};
+
+class FastParticipant final : public Participant {
+ public:
+  explicit FastParticipant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, once per process
+    if (!options.config_file.empty()) {
+      if (!std::filesystem::exists(options.config_file)) {
+        throw std::runtime_error("fastdds: --dds-config file '" + options.config_file + "' does not exist");
+      }
+      if (factory->load_XML_profiles_file(options.config_file) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("fastdds: cannot load XML profiles file '" + options.config_file + "'");
+      }
+    }
+    // Re-reads the default participant profile (is_default_profile="true")
+    // of the files loaded so far; without this Fast DDS 2.9 ignores them.
+    factory->set_default_participant_qos(fdds::PARTICIPANT_QOS_DEFAULT);
+    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    if (!options.name.empty()) qos.name(options.name);
+    participant_ = factory->create_participant(options.domain_id, qos);
+    if (participant_ == nullptr) {
+      throw std::runtime_error("fastdds: cannot create a participant on domain " +
+                               std::to_string(options.domain_id) + " (see the Fast DDS log above)");
+    }
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      participant_->delete_contained_entities();
+      factory->delete_participant(participant_);
+      throw std::runtime_error("fastdds: cannot create publisher/subscriber");
+    }
+  }
+
+  ~FastParticipant() override {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  Vendor vendor() const override { return Vendor::kFastDds; }
+  int domain_id() const override { return domain_id_; }
+
+  std::unique_ptr<RawWriter> CreateRawWriter(TopicId id) override {
+    return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawWriter> {
+      using Plain = typename decltype(tag)::type;
+      return std::make_unique<FastWriter<Plain>>(publisher_, GetTopic<Plain>(id), Topic(id).qos);
+    });
+  }
+
+  std::unique_ptr<RawReader> CreateRawReader(TopicId id, RawReaderCallbacks callbacks) override {
+    return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawReader> {
+      using Plain = typename decltype(tag)::type;
+      return std::make_unique<FastReader<Plain>>(subscriber_, GetTopic<Plain>(id), Topic(id).qos,
+                                                 std::move(callbacks));
+    });
+  }
+
+ private:
+  // One fdds::Topic per topic and participant, shared by its writers/readers.
+  template <typename Plain>
+  fdds::Topic* GetTopic(TopicId id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(id);
+    if (it != topics_.end()) return it->second;
+    const TopicInfo& info = Topic(id);
+    fdds::TypeSupport type(new typename fast::GenOf<Plain>::PubSub());
+    if (type.get_type_name() != info.type_name) {
+      throw std::logic_error("fastdds: generated type name " + type.get_type_name() + " != " +
+                             std::string(info.type_name));
+    }
+    type.register_type(participant_);
+    fdds::Topic* topic =
+        participant_->create_topic(std::string(info.name), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) throw std::runtime_error("fastdds: cannot create topic " + std::string(info.name));
+    topics_.emplace(id, topic);
+    return topic;
+  }
+
+  int domain_id_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<TopicId, fdds::Topic*> topics_;
+};
+
+}  // namespace
+
+std::unique_ptr<Participant> CreateFastDdsParticipant(const ParticipantOptions& options) {
+  return std::make_unique<FastParticipant>(options);
+}
+
+}  // namespace swarm::dds::detail
