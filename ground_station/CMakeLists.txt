@@ -6,9 +6,11 @@ add_library(swarm_spec
   spec/yaml_map.cpp
   spec/spec_loader.cpp
   spec/controller_params_io.cpp
+  spec/sim_spec_builder.cpp
 )
 target_compile_options(swarm_spec PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_spec PUBLIC yaml-cpp)
+# swarm_sim: the arena geometry and SimSpec validation are the simulator's.
+target_link_libraries(swarm_spec PUBLIC yaml-cpp swarm_sim)
 
 # --- the trial log: SQLite writer and reader ---------------------------------
 # schema.sql is the documented schema; it is compiled in as a string.

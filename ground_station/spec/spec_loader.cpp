@@ -9,7 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "ground_station/spec/sim_spec_builder.h"
 #include "ground_station/spec/yaml_map.h"
+#include "sim_agents/arena.h"
+#include "sim_agents/sim_spec.h"
 
 namespace swarm::spec {
 
@@ -65,18 +68,6 @@ double SignedArea(const std::vector<Point2>& poly) {
   return 0.5 * a;
 }
 
-bool InsidePolygon(const std::vector<Point2>& poly, double x, double y) {
-  bool inside = false;
-  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Point2& a = poly[i];
-    const Point2& b = poly[j];
-    if ((a.y_m > y) != (b.y_m > y) && x < (b.x_m - a.x_m) * (y - a.y_m) / (b.y_m - a.y_m) + a.x_m) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 std::vector<Point2> ParsePolygon(const YamlMap& owner, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || n.size() < 3) owner.FailAt(n, key, "expected a polygon: a list of at least 3 [x_m, y_m] points");
   std::vector<Point2> poly;
@@ -87,59 +78,46 @@ std::vector<Point2> ParsePolygon(const YamlMap& owner, const YAML::Node& n, cons
 
 void ParseArena(YamlMap m, Arena* arena) {
   if (!m.Has("shape")) m.Fail("shape", "missing required key");
-  const std::string shape = *m.Choice("shape", {"rectangle", "wedge", "polygon"});
+  const std::string shape = *m.Choice("shape", {"rectangle", "dead_end", "polygon"});
   if (shape == "polygon") {
     arena->shape = ArenaShape::kPolygon;
     arena->outer = ParsePolygon(m, m.Require("outer"), "outer");
-    if (SignedArea(arena->outer) < 0) std::reverse(arena->outer.begin(), arena->outer.end());
-  } else {
-    arena->shape = shape == "wedge" ? ArenaShape::kWedge : ArenaShape::kRectangle;
+  } else if (shape == "rectangle") {
+    arena->shape = ArenaShape::kRectangle;
     if (!m.Has("width_m") && !m.Has("width_mm") && !m.Has("width_cm")) m.Fail("width_m", "missing required key");
     if (!m.Has("height_m") && !m.Has("height_mm") && !m.Has("height_cm")) m.Fail("height_m", "missing required key");
     arena->width_m = *m.Quantity("width", Dimension::kLength, 0.05, kMaxArena_m);
     arena->height_m = *m.Quantity("height", Dimension::kLength, 0.05, kMaxArena_m);
-    if (m.Has("origin")) arena->origin = ParsePoint(m, m.Take("origin"), "origin");
-    const Point2 o = arena->origin;
-    const double w = arena->width_m, h = arena->height_m;
-    if (arena->shape == ArenaShape::kRectangle) {
-      arena->outer = {{o.x_m, o.y_m}, {o.x_m + w, o.y_m}, {o.x_m + w, o.y_m + h}, {o.x_m, o.y_m + h}};
-    } else {
-      if (!m.Has("theta_deg") && !m.Has("theta_rad")) m.Fail("theta_deg", "missing required key");
-      arena->theta_rad = *m.Quantity("theta", Dimension::kAngle, 0.0, kPi * 170.0 / 180.0);
-      arena->length_m = m.Quantity("length", Dimension::kLength, 0.05, kMaxArena_m).value_or(0.3);
-      arena->end_width_m = m.Quantity("end_width", Dimension::kLength, 0.0, kMaxArena_m).value_or(0.1);
-      const double mouth = arena->end_width_m + 2.0 * arena->length_m * std::tan(arena->theta_rad / 2.0);
-      if (mouth > h) {
-        m.Fail("theta_deg", "the dead end's mouth (" + FormatNumber(mouth) + " m) is wider than the room (" +
-                                FormatNumber(h) + " m): lower theta or length, or raise height");
-      }
-      const double yc = o.y_m + h / 2.0, xe = o.x_m + w, xd = xe + arena->length_m;
-      arena->outer = {{o.x_m, o.y_m},
-                      {xe, o.y_m},
-                      {xe, yc - mouth / 2.0},
-                      {xd, yc - arena->end_width_m / 2.0},
-                      {xd, yc + arena->end_width_m / 2.0},
-                      {xe, yc + mouth / 2.0},
-                      {xe, o.y_m + h},
-                      {o.x_m, o.y_m + h}};
-    }
+  } else {
+    arena->shape = ArenaShape::kDeadEnd;
+    if (!m.Has("theta_deg") && !m.Has("theta_rad")) m.Fail("theta_deg", "missing required key");
+    arena->theta_rad = *m.Quantity("theta", Dimension::kAngle, 0.0, kPi * 179.0 / 180.0);
+    arena->mouth_width_m = m.Quantity("mouth_width", Dimension::kLength, 0.08, kMaxArena_m).value_or(arena->mouth_width_m);
+    arena->depth_m = m.Quantity("depth", Dimension::kLength, 0.01, kMaxArena_m).value_or(arena->depth_m);
+    arena->entry_length_m = m.Quantity("entry_length", Dimension::kLength, 0.08, kMaxArena_m).value_or(arena->entry_length_m);
   }
   if (m.Has("obstacles")) {
     const YAML::Node obs = m.Take("obstacles");
     if (!obs.IsSequence()) m.FailAt(obs, "obstacles", "expected a list of polygons");
     for (size_t i = 0; i < obs.size(); ++i) {
-      const std::string k = "obstacles[" + std::to_string(i) + "]";
-      std::vector<Point2> poly = ParsePolygon(m, obs[i], k);
-      for (const Point2& p : poly) {
-        if (!InsidePolygon(arena->outer, p.x_m, p.y_m)) {
-          m.FailAt(obs[i], k,
-                   "obstacle point (" + FormatNumber(p.x_m) + ", " + FormatNumber(p.y_m) + ") is outside the arena");
-        }
-      }
-      arena->obstacles.push_back(std::move(poly));
+      arena->obstacles.push_back(ParsePolygon(m, obs[i], "obstacles[" + std::to_string(i) + "]"));
     }
   }
   m.RejectUnknown();
+  // The polygon from the simulator's geometry (one definition of a dead end),
+  // which also checks self-crossing and obstacles outside the outer polygon.
+  try {
+    const sim::Arena built = sim::BuildArena(ToSimArena(*arena));
+    arena->outer.clear();
+    for (const sim::Vec2& p : built.outer()) arena->outer.push_back({p.x, p.y});
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const size_t colon = what.find(": ");
+    const std::string field = colon == std::string::npos ? "" : what.substr(0, colon);
+    const std::string key = field.rfind("arena.", 0) == 0 ? field.substr(6) : field == "arena" ? "" : field;
+    if (!key.empty() && m.Has(key)) m.Fail(key, what.substr(colon + 2));
+    m.Fail("", colon == std::string::npos ? what : what.substr(colon + 2));
+  }
   arena->x_min_m = arena->y_min_m = 1e300;
   arena->x_max_m = arena->y_max_m = -1e300;
   for (const Point2& p : arena->outer) {
@@ -196,7 +174,7 @@ void ParseController(YamlMap m, wire::ControllerParams* c) {
   m.RejectUnknown();
 }
 
-void ParseRobot(YamlMap m, const Arena& arena, RobotSlot* slot) {
+void ParseRobot(YamlMap m, RobotSlot* slot) {
   if (!m.Has("id")) m.Fail("id", "missing required key");
   slot->id = *m.String("id");
   if (!ValidName(slot->id, false)) m.Fail("id", "robot id must be 1-64 characters of [A-Za-z0-9_-], got '" + slot->id + "'");
@@ -213,13 +191,6 @@ void ParseRobot(YamlMap m, const Arena& arena, RobotSlot* slot) {
     slot->start_pose.y_m = *s.Quantity("y", Dimension::kLength, -kMaxArena_m, kMaxArena_m);
     slot->start_pose.yaw_rad = s.Quantity("yaw", Dimension::kAngle, -2.0 * kPi, 2.0 * kPi).value_or(0.0);
     slot->has_start_pose = true;
-    bool inside = InsidePolygon(arena.outer, slot->start_pose.x_m, slot->start_pose.y_m);
-    for (const auto& hole : arena.obstacles) inside = inside && !InsidePolygon(hole, slot->start_pose.x_m, slot->start_pose.y_m);
-    if (!inside) {
-      s.Fail(s.Has("x_m") ? "x_m" : s.Has("x_mm") ? "x_mm" : "x_cm",
-             "start (" + FormatNumber(slot->start_pose.x_m) + ", " + FormatNumber(slot->start_pose.y_m) +
-                 ") is not inside the arena's free space");
-    }
     s.RejectUnknown();
   }
   m.RejectUnknown();
@@ -231,8 +202,14 @@ void ParseMocap(YamlMap m, MocapSource* mocap) {
   mocap->kind = source == "sim" ? MocapKind::kSim : MocapKind::kVicon;
   mocap->rate_hz = m.Number("rate_hz", 1.0, 2000.0).value_or(mocap->rate_hz);
   if (mocap->kind == MocapKind::kSim) {
-    mocap->noise_m = m.Quantity("noise", Dimension::kLength, 0.0, 0.1).value_or(0.0);
-    mocap->occlusion_prob = m.Number("occlusion_prob", 0.0, 0.99).value_or(0.0);
+    if (std::abs(100.0 / mocap->rate_hz - std::round(100.0 / mocap->rate_hz)) > 1e-9) {
+      m.Fail("rate_hz", "a simulated mocap rate must divide the 100 Hz world tick (100, 50, 25, 20, 10, ...)");
+    }
+    mocap->noise_xy_m = m.Quantity("noise_xy", Dimension::kLength, 0.0, 0.1).value_or(0.0);
+    mocap->noise_yaw_rad = m.Quantity("noise_yaw", Dimension::kAngle, 0.0, 0.5).value_or(0.0);
+    mocap->dropout_prob = m.Number("dropout_prob", 0.0, 0.99).value_or(0.0);
+    mocap->occlusion_rate_hz = m.Number("occlusion_rate_hz", 0.0, 100.0).value_or(0.0);
+    mocap->occlusion_mean_s = m.Quantity("occlusion_mean", Dimension::kTime, 0.0, 60.0).value_or(mocap->occlusion_mean_s);
   } else {
     if (!m.Has("vicon")) m.Fail("vicon", "missing required key (mocap source vicon needs vicon: {host, port})");
     YamlMap v(m.Take("vicon"), m.KeyPath("vicon"), m.file());
@@ -267,7 +244,7 @@ void ParseSim(YamlMap m, SimSettings* sim) {
   if (auto v = m.Integer("seed", 0, INT64_MAX)) sim->seed = static_cast<uint64_t>(*v);
   sim->error_model = m.Choice("errors", {"none", "default"}).value_or(sim->error_model);
   sim->lux = m.Number("lux", 1.0, 100000.0).value_or(sim->lux);
-  sim->tick_s = m.Quantity("tick", Dimension::kTime, 1e-4, 0.1).value_or(sim->tick_s);
+  sim->telemetry_rate_hz = m.Number("telemetry_rate_hz", 1.0, 100.0).value_or(sim->telemetry_rate_hz);
   m.RejectUnknown();
 }
 
@@ -288,6 +265,60 @@ bool HasSection(YamlMap& m, const char* key) {
   return true;
 }
 
+// The YAML node a simulator field path ("robots[2].start", "arena.depth_m")
+// points at, or the deepest existing node on the way.
+YAML::Node NodeAtPath(const YAML::Node& root, const std::string& path) {
+  // Tokens: names and [index]es.
+  std::vector<std::string> tokens;
+  std::string cur;
+  for (char c : path) {
+    if (c == '.' || c == '[' || c == ']') {
+      if (!cur.empty()) tokens.push_back(cur);
+      cur.clear();
+      if (c == '[') cur = "[";
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) tokens.push_back(cur);
+  YAML::Node node;
+  node.reset(root);  // reset(): rebind; operator= would overwrite the tree
+  for (const std::string& t : tokens) {
+    YAML::Node next;
+    if (t[0] == '[') {
+      const size_t index = std::strtoul(t.c_str() + 1, nullptr, 10);
+      if (!node.IsSequence() || index >= node.size()) return node;
+      next.reset(static_cast<const YAML::Node&>(node)[index]);
+    } else {
+      if (!node.IsMap() || !static_cast<const YAML::Node&>(node)[t]) return node;
+      next.reset(static_cast<const YAML::Node&>(node)[t]);
+    }
+    node.reset(next);
+  }
+  return node;
+}
+
+// Places the slots without a start pose (seeded, clear of walls and each
+// other) and checks the whole world with the simulator's own validation, so
+// a spec that loads is a spec the simulator accepts.
+void PlaceAndValidate(const YAML::Node& root, const std::string& file, TrialSpec* spec) {
+  try {
+    PlaceRobots(spec);
+    std::vector<std::string> all;
+    for (const RobotSlot& slot : spec->robots) all.push_back(slot.id);
+    sim::Validate(BuildSimSpec(*spec, all, "validate"));
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const size_t colon = what.find(": ");
+    std::string field = colon == std::string::npos ? "" : what.substr(0, colon);
+    // The simulator names its own sections; map the ones that differ.
+    if (field.rfind("camera.lux", 0) == 0) field = "sim.lux";
+    const YAML::Mark mark = NodeAtPath(root, field).Mark();
+    throw SpecError(file, std::max(0, mark.line) + 1, std::max(0, mark.column) + 1, field,
+                    colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+}
+
 TrialSpec Parse(const YAML::Node& root, const std::string& text, const std::string& file) {
   TrialSpec spec;
   spec.source_path = file;
@@ -304,7 +335,7 @@ TrialSpec Parse(const YAML::Node& root, const std::string& text, const std::stri
   for (size_t i = 0; i < robots.size(); ++i) {
     RobotSlot slot;
     const std::string path = "robots[" + std::to_string(i) + "]";
-    ParseRobot(YamlMap(robots[i], path, file), spec.arena, &slot);
+    ParseRobot(YamlMap(robots[i], path, file), &slot);
     for (const RobotSlot& other : spec.robots) {
       if (other.id == slot.id) m.FailAt(robots[i], path + ".id", "duplicate robot id '" + slot.id + "'");
       if (other.mocap_subject == slot.mocap_subject) {
@@ -313,19 +344,6 @@ TrialSpec Parse(const YAML::Node& root, const std::string& text, const std::stri
     }
     spec.robots.push_back(slot);
   }
-  // Sim robots placed explicitly must not overlap.
-  const double clearance_m = 2.0 * spec.controller.robot_radius_m;
-  for (size_t i = 0; i < spec.robots.size(); ++i) {
-    for (size_t j = 0; j < i; ++j) {
-      const RobotSlot& a = spec.robots[i];
-      const RobotSlot& b = spec.robots[j];
-      if (!a.has_start_pose || !b.has_start_pose) continue;
-      if (std::hypot(a.start_pose.x_m - b.start_pose.x_m, a.start_pose.y_m - b.start_pose.y_m) < clearance_m) {
-        m.FailAt(robots[i], "robots[" + std::to_string(i) + "].start", "overlaps the start of " + b.id);
-      }
-    }
-  }
-
   if (HasSection(m, "mocap")) ParseMocap(YamlMap(m.Take("mocap"), "mocap", file), &spec.mocap);
   if (HasSection(m, "controller")) ParseController(YamlMap(m.Take("controller"), "controller", file), &spec.controller);
   ParseStop(YamlMap(m.Require("stop"), "stop", file), &spec.stop);
@@ -335,6 +353,7 @@ TrialSpec Parse(const YAML::Node& root, const std::string& text, const std::stri
   spec.discovery_timeout_s = m.Quantity("discovery_timeout", Dimension::kTime, 0.0, 3600.0).value_or(spec.discovery_timeout_s);
   spec.coverage_cell_m = m.Quantity("coverage_cell", Dimension::kLength, 1e-3, 0.5).value_or(spec.coverage_cell_m);
   m.RejectUnknown();
+  PlaceAndValidate(root, file, &spec);
   return spec;
 }
 

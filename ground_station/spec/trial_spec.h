@@ -22,24 +22,25 @@ struct Point2 {
   bool operator==(const Point2&) const = default;
 };
 
-enum class ArenaShape { kRectangle, kWedge, kPolygon };
+enum class ArenaShape { kRectangle, kDeadEnd, kPolygon };
 
-// The arena as a polygon with holes, mocap frame. `outer` is always filled
-// (a rectangle or wedge is expanded to its polygon), counter-clockwise.
+// The arena as a polygon with holes, mocap frame. `outer` and `obstacles`
+// are always filled (a rectangle or dead end is expanded to its polygon by
+// the simulator's own geometry, sim::BuildArena, so sim and analysis agree).
 struct Arena {
   ArenaShape shape = ArenaShape::kRectangle;
-  // Rectangle / wedge room: [origin, origin + (width, height)].
-  Point2 origin;
+  // Rectangle: [0, width] x [0, height].
   double width_m = 0.0;
   double height_m = 0.0;
-  // Wedge only: a dead-end channel on the room's +x wall, centred in y. Its
-  // walls close at full angle theta toward an end wall of end_width_m at
-  // depth length_m (theta = 0: parallel walls).
+  // Dead end (thesis Figure 4-3, Table 4-4; sim::Arena::DeadEnd): an entry
+  // corridor of mouth_width_m along +x over [-entry_length_m, 0], then walls
+  // converging at full angle theta over [0, depth_m]. Corridor axis y = 0.
   double theta_rad = 0.0;
-  double length_m = 0.0;
-  double end_width_m = 0.0;
-  std::vector<Point2> outer;                   // boundary polygon, counter-clockwise
-  std::vector<std::vector<Point2>> obstacles;  // inner obstacles (holes), each a polygon
+  double mouth_width_m = 0.25;
+  double depth_m = 0.30;
+  double entry_length_m = 0.50;
+  std::vector<Point2> outer;                   // boundary polygon
+  std::vector<std::vector<Point2>> obstacles;  // inner obstacles (holes)
   // Bounding box of `outer`.
   double x_min_m = 0.0, y_min_m = 0.0, x_max_m = 0.0, y_max_m = 0.0;
 };
@@ -52,8 +53,8 @@ struct RobotSlot {
   std::string id;             // robot id, [A-Za-z0-9_-]+
   SlotMode mode = SlotMode::kAuto;
   std::string mocap_subject;  // defaults to the id
-  bool has_start_pose = false;
-  wire::Pose2D start_pose;    // mocap frame; used when the slot is simulated
+  bool has_start_pose = false;  // false: start_pose was placed by the loader (seeded, clear of walls and robots)
+  wire::Pose2D start_pose;      // mocap frame; used when the slot is simulated
 };
 
 struct ViconSettings {
@@ -66,9 +67,13 @@ enum class MocapKind { kSim, kVicon };
 
 struct MocapSource {
   MocapKind kind = MocapKind::kSim;
-  double rate_hz = 100.0;         // truth rate (sim) / expected frame rate (vicon)
-  double noise_m = 0.0;           // sim: position noise sigma
-  double occlusion_prob = 0.0;    // sim: probability a frame is marked occluded
+  double rate_hz = 100.0;          // truth rate (sim: must divide 100 Hz) / expected frame rate (vicon)
+  // Simulated truth imperfections (sim::MocapSpec).
+  double noise_xy_m = 0.0;         // position noise sd
+  double noise_yaw_rad = 0.0;      // heading noise sd
+  double dropout_prob = 0.0;       // probability a frame of a subject is not sent
+  double occlusion_rate_hz = 0.0;  // occlusion episodes per second per subject
+  double occlusion_mean_s = 0.5;   // mean occlusion episode length
   ViconSettings vicon;
 };
 
@@ -79,13 +84,13 @@ struct StopCondition {
 };
 
 // Simulated-world settings; the simulator's own SimSpec is built from these
-// (see sim_spec_builder.h once sim_agents defines it).
+// by BuildSimSpec (sim_spec_builder.h).
 struct SimSettings {
   double speed = 1.0;            // speed factor vs real time; 0 = as fast as possible
   uint64_t seed = 1;             // world and trial seed
   std::string error_model = "default";  // "none" | "default" (thesis-like errors)
   double lux = 310.0;            // arena illuminance (camera misclassification), thesis 310 / 147
-  double tick_s = 0.01;          // world tick
+  double telemetry_rate_hz = 20.0;  // sim robots' telemetry rate
 };
 
 struct DdsSettings {
