@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ./swarm bench vicon [SECONDS]: Tracker datagram parse rate on one core, then
-# 50 subjects at 200 Hz over UDP -> vicon bridge -> DDS, in both vendor
-# directions, with loss counted end to end. One key=value line per case.
+# 50 subjects at 200 Hz over UDP -> vicon bridge -> DDS, for all four
+# writer/reader vendor pairs, with loss counted end to end. One key=value line per case.
 set -euo pipefail
 BUILD="${BUILD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build}"
 exe="$BUILD/bench/vicon_bench"

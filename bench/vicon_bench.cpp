@@ -194,6 +194,8 @@ int main(int argc, char** argv) {
   if (which == "udp" || which == "all") {
     BenchUdpToDds(dds::Vendor::kFastDds, dds::Vendor::kCycloneDds, 50, 200.0, seconds, 119);
     BenchUdpToDds(dds::Vendor::kCycloneDds, dds::Vendor::kFastDds, 50, 200.0, seconds, 118);
+    BenchUdpToDds(dds::Vendor::kFastDds, dds::Vendor::kFastDds, 50, 200.0, seconds, 117);
+    BenchUdpToDds(dds::Vendor::kCycloneDds, dds::Vendor::kCycloneDds, 50, 200.0, seconds, 116);
   }
   return 0;
 }

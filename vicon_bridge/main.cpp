@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   app.add_option("--bind", bind_address, "local IPv4 address to bind, or a multicast group (udp)");
   app.add_option("--rate-hz", rate_hz, "Tracker frame rate in Hz, for t_ns = frame / rate (udp)");
   app.add_option("--speed", speed, "replay speed factor, or 'max' (csv)");
-  app.add_option("--map", maps, "VICON=PUBLISHED subject mapping, or a YAML map file (repeatable)");
+  app.add_option("--map", maps, "VICON=PUBLISHED subject mapping, or a YAML map file (repeatable)")
+      ->allow_extra_args(false);  // one value per --map, so a following FILE stays positional
   app.add_flag("--pass-unmapped", pass_unmapped, "with --map, also publish unmapped subjects under their own name");
   app.add_flag("--no-absent-occluded", keep_absent, "do not publish subjects missing from a frame as occluded (udp)");
   app.add_option("--dds", dds_vendor, "DDS vendor")->check(CLI::IsMember({"fastdds", "cyclonedds"}));
