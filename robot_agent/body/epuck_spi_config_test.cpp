@@ -1,0 +1,97 @@
+#include "robot_agent/body/epuck_spi_config.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace swarm::body {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseEpuckSpiConfig(YAML::Load(text), "robot.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EpuckSpiConfig, DefaultsAreTheThesisCalibration) {
+  const EpuckSpiConfig c = ParseEpuckSpiConfig(YAML::Load("{}"), "robot.yaml");
+  EXPECT_EQ(c.spi.path, "/dev/spidev1.0");
+  EXPECT_EQ(c.spi.mode, 1);
+  EXPECT_EQ(c.spi.bits_per_word, 16);
+  EXPECT_DOUBLE_EQ(c.motion.forward_command_steps_s, 600);
+  EXPECT_DOUBLE_EQ(c.motion.forward_speed_m_s, 0.10);
+  EXPECT_DOUBLE_EQ(c.motion.turn_command_steps_s, 410);
+  EXPECT_DOUBLE_EQ(c.motion.turn_rate_deg_s, 100);
+  EXPECT_EQ(c.motion.max_command_steps_s, 800);
+  EXPECT_TRUE(c.camera_enabled);
+}
+
+TEST(EpuckSpiConfig, TheExampleFileLoadsWithTheDefaults) {
+  const EpuckSpiConfig c = LoadEpuckSpiConfig(EPUCK_SPI_EXAMPLE_YAML);
+  const EpuckSpiConfig d;
+  EXPECT_EQ(c.spi.path, d.spi.path);
+  EXPECT_EQ(c.spi.speed_hz, d.spi.speed_hz);
+  EXPECT_DOUBLE_EQ(c.motion.turn_command_steps_s, d.motion.turn_command_steps_s);
+  EXPECT_EQ(c.fault.retry_interval_ticks, d.fault.retry_interval_ticks);
+}
+
+TEST(EpuckSpiConfig, ReadsValues) {
+  const EpuckSpiConfig c = ParseEpuckSpiConfig(YAML::Load(R"(
+spi: {device: /dev/spidev0.1, speed_hz: 1000000}
+motion: {forward_command_steps_s: 650, forward_speed_m_s: 0.09, max_command_steps_s: 700}
+fault: {retry_interval_ticks: 5}
+camera: {enabled: false, device: /dev/video1}
+)"), "robot.yaml");
+  EXPECT_EQ(c.spi.path, "/dev/spidev0.1");
+  EXPECT_EQ(c.spi.speed_hz, 1000000u);
+  EXPECT_DOUBLE_EQ(c.motion.forward_command_steps_s, 650);
+  EXPECT_DOUBLE_EQ(c.motion.forward_speed_m_s, 0.09);
+  EXPECT_EQ(c.motion.max_command_steps_s, 700);
+  EXPECT_EQ(c.fault.retry_interval_ticks, 5);
+  EXPECT_FALSE(c.camera_enabled);
+}
+
+TEST(EpuckSpiConfig, ErrorsNameFileLineAndKey) {
+  std::string e = ErrorOf("spi:\n  device: /dev/x\nmotion:\n  axle_m: -0.05\n");
+  EXPECT_NE(e.find("robot.yaml:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("motion.axle_m"), std::string::npos) << e;
+
+  e = ErrorOf("motion:\n  forward_speed_ms: 0.1\n");  // typo: missing underscore
+  EXPECT_NE(e.find("robot.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("motion.forward_speed_ms"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+
+  e = ErrorOf("motion:\n  max_command_steps_s: fast\n");
+  EXPECT_NE(e.find("robot.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("'fast'"), std::string::npos) << e;
+
+  e = ErrorOf("motion:\n  max_command_steps_s: 1500\n");
+  EXPECT_NE(e.find("max_command_steps_s"), std::string::npos) << e;
+
+  e = ErrorOf("spi:\n  mode: 5\n");
+  EXPECT_NE(e.find("robot.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("spi.mode"), std::string::npos) << e;
+
+  e = ErrorOf("spi: [1, 2]\n");
+  EXPECT_NE(e.find("spi: must be a mapping"), std::string::npos) << e;
+
+  e = ErrorOf("fault: {retry_interval_ticks: 0}\n");
+  EXPECT_NE(e.find("fault.retry_interval_ticks"), std::string::npos) << e;
+}
+
+TEST(EpuckSpiConfig, MissingFileAndSyntaxErrorsNameTheFile) {
+  try {
+    LoadEpuckSpiConfig("/nonexistent/robot.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace swarm::body

@@ -1,0 +1,107 @@
+#include "robot_agent/camera/camera_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
+#include "robot_agent/camera/yaml_fields.h"
+
+namespace swarm::camera {
+
+void Validate(const CameraConfig& c) {
+  if (c.capture.device.empty()) throw std::invalid_argument("camera.device: empty");
+  if (c.capture.width_px < 16 || c.capture.height_px < 16) {
+    throw std::invalid_argument("camera.width_px/height_px = " + std::to_string(c.capture.width_px) + "x" +
+                                std::to_string(c.capture.height_px) + ": must be >= 16");
+  }
+  if (c.capture.flush_frames < 0 || c.capture.flush_frames > 10) {
+    throw std::invalid_argument("camera.flush_frames = " + std::to_string(c.capture.flush_frames) + ": must be in 0..10");
+  }
+  Validate(c.classifier);
+}
+
+namespace {
+void ReadRange(const std::string& file, const YAML::Node& camera, const char* key, HsvRange& r) {
+  const YAML::Node node = camera[key];
+  const std::string path = std::string("camera.") + key;
+  yaml::RequireMap(file, node, path);
+  yaml::RejectUnknownKeys(file, node, path, {"hue_min_deg", "hue_max_deg", "sat_min_frac", "val_min_frac", "min_area_frac"});
+  yaml::Read(file, node, path, "hue_min_deg", r.hue_min_deg);
+  yaml::Read(file, node, path, "hue_max_deg", r.hue_max_deg);
+  yaml::Read(file, node, path, "sat_min_frac", r.sat_min_frac);
+  yaml::Read(file, node, path, "val_min_frac", r.val_min_frac);
+  yaml::Read(file, node, path, "min_area_frac", r.min_area_frac);
+}
+}  // namespace
+
+CameraConfig ParseCameraConfig(const YAML::Node& root, const std::string& file) {
+  CameraConfig c;
+  if (!root || root.IsNull()) return c;
+  if (!root.IsMap()) yaml::Fail(file, root, "<root>", "must be a mapping");
+  const YAML::Node camera = root["camera"];
+  if (!camera || camera.IsNull()) return c;
+  yaml::RequireMap(file, camera, "camera");
+  yaml::RejectUnknownKeys(file, camera, "camera",
+                          {"enabled", "device", "width_px", "height_px", "flush_frames", "process_width_px",
+                           "open_kernel_px", "robot", "boundary"});
+  yaml::Read(file, camera, "camera", "enabled", c.enabled);
+  yaml::Read(file, camera, "camera", "device", c.capture.device);
+  yaml::Read(file, camera, "camera", "width_px", c.capture.width_px);
+  yaml::Read(file, camera, "camera", "height_px", c.capture.height_px);
+  yaml::Read(file, camera, "camera", "flush_frames", c.capture.flush_frames);
+  yaml::Read(file, camera, "camera", "process_width_px", c.classifier.process_width_px);
+  yaml::Read(file, camera, "camera", "open_kernel_px", c.classifier.open_kernel_px);
+  ReadRange(file, camera, "robot", c.classifier.robot);
+  ReadRange(file, camera, "boundary", c.classifier.boundary);
+  try {
+    Validate(c);
+  } catch (const std::invalid_argument& e) {
+    // Point at the offending key's line ("camera.robot.sat_min_frac = ...").
+    const std::string what = e.what();
+    const std::string path = what.substr(0, what.find_first_of(" :/"));
+    YAML::Node where;  // Node::reset, never operator= (that overwrites the referred node)
+    where.reset(camera ? camera : root);
+    std::string rest = path.substr(path.find('.') + 1);
+    while (!rest.empty() && where.IsMap()) {
+      const std::string key = rest.substr(0, rest.find('.'));
+      if (!where[key]) break;
+      where.reset(where[key]);
+      rest = rest.find('.') == std::string::npos ? "" : rest.substr(rest.find('.') + 1);
+    }
+    throw std::invalid_argument(yaml::Where(file, where) + ": " + what);
+  }
+  return c;
+}
+
+CameraConfig LoadCameraConfig(const std::string& file) { return ParseCameraConfig(yaml::LoadFile(file), file); }
+
+namespace {
+void EmitRange(YAML::Emitter& out, const char* key, const HsvRange& r, const char* comment) {
+  out << YAML::Key << key << YAML::Comment(comment) << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "hue_min_deg" << YAML::Value << r.hue_min_deg;
+  out << YAML::Key << "hue_max_deg" << YAML::Value << r.hue_max_deg;
+  out << YAML::Key << "sat_min_frac" << YAML::Value << r.sat_min_frac;
+  out << YAML::Key << "val_min_frac" << YAML::Value << r.val_min_frac;
+  out << YAML::Key << "min_area_frac" << YAML::Value << r.min_area_frac;
+  out << YAML::EndMap;
+}
+}  // namespace
+
+std::string CameraConfigYaml(const CameraConfig& c) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(4);
+  out << YAML::BeginMap << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << c.enabled;
+  out << YAML::Key << "device" << YAML::Value << c.capture.device;
+  out << YAML::Key << "width_px" << YAML::Value << c.capture.width_px;
+  out << YAML::Key << "height_px" << YAML::Value << c.capture.height_px;
+  out << YAML::Key << "flush_frames" << YAML::Value << c.capture.flush_frames;
+  out << YAML::Key << "process_width_px" << YAML::Value << c.classifier.process_width_px;
+  out << YAML::Key << "open_kernel_px" << YAML::Value << c.classifier.open_kernel_px;
+  EmitRange(out, "robot", c.classifier.robot, "red marker");
+  EmitRange(out, "boundary", c.classifier.boundary, "blue boundary paper");
+  out << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace swarm::camera

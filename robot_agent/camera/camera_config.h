@@ -1,0 +1,42 @@
+// The `camera:` section of a robot's hardware YAML: the V4L2 device and the
+// classifier thresholds (written by `calibrate-camera`). Keys and units are
+// documented in robot_agent/body/epuck_spi_example.yaml.
+#pragma once
+
+#include <string>
+
+#include "robot_agent/camera/color_classifier.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace swarm::camera {
+
+struct CaptureConfig {
+  std::string device = "/dev/video0";  // V4L2 device, or an image sequence pattern ("f_%03d.png") for replay
+  int width_px = 640;
+  int height_px = 480;
+  int flush_frames = 1;  // frames dropped after a request, so the answer is about a fresh frame
+  bool operator==(const CaptureConfig&) const = default;
+};
+
+struct CameraConfig {
+  bool enabled = true;
+  CaptureConfig capture;
+  ClassifierConfig classifier;
+  bool operator==(const CameraConfig&) const = default;
+};
+
+// Throws std::invalid_argument naming the field.
+void Validate(const CameraConfig& config);
+
+// Reads root["camera"] (missing keys keep defaults). Unknown keys, bad types
+// and invalid values throw std::invalid_argument("FILE:LINE: camera.KEY: ...").
+CameraConfig ParseCameraConfig(const YAML::Node& root, const std::string& file);
+CameraConfig LoadCameraConfig(const std::string& file);
+
+// The `camera:` section as YAML text (what calibrate-camera prints).
+std::string CameraConfigYaml(const CameraConfig& config);
+
+}  // namespace swarm::camera
