@@ -26,8 +26,20 @@ set(SIM_AGENTS_TEST_SOURCES
   world_test.cpp
   batch_test.cpp
 )
-list(FILTER SIM_AGENTS_TEST_SOURCES EXCLUDE REGEX "^$")
 set(SIM_AGENTS_TEST_LIBS swarm_sim)
+
+# Self-scale measurement with the ground station's alignment (as the report
+# does it) and the calibration tool of README.md ("Calibration").
+if(EXISTS ${PROJECT_SOURCE_DIR}/ground_station/analysis/CMakeLists.txt)
+  add_library(swarm_sim_selfscale STATIC self_scale.cpp)
+  target_compile_options(swarm_sim_selfscale PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(swarm_sim_selfscale PUBLIC swarm_sim swarm_analysis)
+  add_executable(sim_calibrate sim_calibrate.cpp)
+  target_compile_options(sim_calibrate PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(sim_calibrate PRIVATE swarm_sim_selfscale)
+  list(APPEND SIM_AGENTS_TEST_SOURCES self_scale_test.cpp)
+  list(APPEND SIM_AGENTS_TEST_LIBS swarm_sim_selfscale)
+endif()
 
 # Only the test files present (the folder is being filled in).
 set(_present "")
@@ -39,3 +51,4 @@ endforeach()
 if(_present)
   swarm_add_test(sim_agents_test SOURCES ${_present} LIBS ${SIM_AGENTS_TEST_LIBS})
 endif()
+

@@ -63,20 +63,21 @@ struct OdometryErrorSpec {
   // the thesis's "600 = 10 cm/s" gives 7.7 cm/s on a 41 mm wheel). Seen by
   // the step counters.
   Normal distance_scale{0.80, 0.05};
-  // Achieved / commanded differential wheel speed (turn calibration; the
-  // thesis's "410 = 90 deg in 0.9 s" overturns by about 14 %). Seen by the
-  // step counters.
-  Normal turn_scale{1.08, 0.04};
+  // Achieved / commanded differential wheel speed (turn calibration). Mean 1:
+  // a systematic over- or under-turn of even 8 % rotates the believed path
+  // so fast that Table 4-3's extents would double (README, "Calibration").
+  // Seen by the step counters.
+  Normal turn_scale{1.0, 0.02};
   // True right / left wheel diameter (mean diameter nominal). Not seen by
   // the step counters.
-  Normal wheel_diameter_ratio{1.0, 0.01};
+  Normal wheel_diameter_ratio{1.0, 0.003};
   // True / nominal wheel separation. Not seen by the step counters.
-  Normal wheelbase_ratio{1.0, 0.02};
+  Normal wheelbase_ratio{1.0, 0.01};
   // Fractional speed lost per minute of trial (battery fade), linear, >= 0.
   Normal battery_fade_per_min{0.004, 0.002};
   // Wheel travel noise: variance per tick = slip_variance_m * |travel|, so
   // the error's standard deviation grows with the square root of distance.
-  double slip_variance_m = 2e-5;
+  double slip_variance_m = 5e-6;
   // Mean control-loop period / 10 ms (the wheels turn for the real period,
   // the time-based odometry counts 10 ms).
   Normal loop_period_ratio{1.0, 0.01};
