@@ -50,6 +50,7 @@ endfunction()
 
 add_subdirectory(idl)
 add_subdirectory(swarm_dds)
+add_subdirectory(common)
 add_subdirectory(robot_agent)
 add_subdirectory(sim_agents)
 add_subdirectory(ground_station)
