@@ -29,15 +29,20 @@ set(_vicon_test_sources
   bridge_test.cpp)
 set(_vicon_test_libs swarm_vicon_bridge)
 
-# The executable and the DDS end-to-end test need the vendor-neutral DDS layer.
+# The DDS end-to-end tests need the vendor-neutral DDS layer; the executable
+# also needs swarm_common (flags, logging, signals).
 if(TARGET swarm_dds)
-  add_executable(vicon_bridge main.cpp)
-  target_compile_options(vicon_bridge PRIVATE ${SWARM_WARNINGS})
-  target_link_libraries(vicon_bridge PRIVATE swarm_vicon_bridge swarm_dds CLI11::CLI11 spdlog::spdlog)
   list(APPEND _vicon_test_sources bridge_dds_test.cpp)
   list(APPEND _vicon_test_libs swarm_dds)
 else()
-  message(STATUS "vicon_bridge: swarm_dds not available yet, building the libraries and tests only")
+  message(STATUS "vicon_bridge: swarm_dds not available, DDS tests skipped")
+endif()
+if(TARGET swarm_dds AND TARGET swarm_common)
+  add_executable(vicon_bridge main.cpp)
+  target_compile_options(vicon_bridge PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(vicon_bridge PRIVATE swarm_vicon_bridge swarm_dds swarm_common CLI11::CLI11 spdlog::spdlog)
+else()
+  message(STATUS "vicon_bridge: swarm_dds / swarm_common not available, executable not built")
 endif()
 
 swarm_add_test(vicon_bridge_test SOURCES ${_vicon_test_sources} LIBS ${_vicon_test_libs} LABELS vicon)

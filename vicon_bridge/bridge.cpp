@@ -55,8 +55,8 @@ void UdpBridge::MaybeReportStats(int64_t now_ns) {
   if (stats_sink_) stats_sink_(StreamStats::Format(stats_.totals(), window));
 }
 
-void UdpBridge::Run(const std::atomic<bool>& stop) {
-  while (!stop.load()) PollOnce(100);
+void UdpBridge::Run(const StopPredicate& stop_requested) {
+  while (!stop_requested()) PollOnce(100);
   if (stats_sink_) stats_sink_(SummaryLine(RealtimeNowNs()));
 }
 
@@ -82,7 +82,7 @@ std::string CsvBridgeResult::SummaryLine() const {
 }
 
 CsvBridgeResult ReplayCsvToSink(const CsvRecording& recording, const ReplayOptions& replay, const ReplayClock& clock,
-                                SubjectMap subjects, const PoseSink& sink, const std::atomic<bool>* stop) {
+                                SubjectMap subjects, const PoseSink& sink, const StopPredicate& stop_requested) {
   PoseAssemblerOptions pose_options;
   pose_options.frame_rate_hz = recording.frame_rate_hz;
   // A CSV row names every subject, occluded ones with empty cells.
@@ -97,7 +97,7 @@ CsvBridgeResult ReplayCsvToSink(const CsvRecording& recording, const ReplayOptio
         assembler.AddObjects(frame.frame_number, frame.objects, out, &frame.occluded);
         for (const auto& pose : out) sink(pose);
       },
-      stop);
+      stop_requested);
   result.counts = assembler.counts();
   return result;
 }

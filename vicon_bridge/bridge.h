@@ -4,7 +4,6 @@
 // their own.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -36,8 +35,8 @@ class UdpBridge {
   // Binds the socket (throws std::runtime_error if it cannot).
   UdpBridge(const UdpBridgeOptions& options, SubjectMap subjects, PoseSink sink, StatsSink stats = {});
 
-  // Receives and publishes until `stop` is set; reports the final stats line.
-  void Run(const std::atomic<bool>& stop);
+  // Receives and publishes until `stop_requested()` is true; reports the final stats line.
+  void Run(const StopPredicate& stop_requested);
   // Handles at most one datagram, waiting up to timeout_ms. Returns true if one came.
   bool PollOnce(int timeout_ms);
   // Processes one datagram as if received at recv_ns (no socket).
@@ -74,6 +73,6 @@ struct CsvBridgeResult {
 
 // Replays `recording` into `sink` through a PoseAssembler at the recording's rate.
 CsvBridgeResult ReplayCsvToSink(const CsvRecording& recording, const ReplayOptions& replay, const ReplayClock& clock,
-                                SubjectMap subjects, const PoseSink& sink, const std::atomic<bool>* stop = nullptr);
+                                SubjectMap subjects, const PoseSink& sink, const StopPredicate& stop_requested = {});
 
 }  // namespace swarm::vicon

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <thread>
 
@@ -70,7 +71,7 @@ TEST(UdpBridge, RunStopsOnFlagAndReportsFinalStats) {
   UdpBridge bridge(LoopbackOptions(), {}, [](const wire::MocapPose&) {},
                    [&](const std::string& line) { lines.push_back(line); });
   std::atomic<bool> stop{false};
-  std::thread runner([&] { bridge.Run(stop); });
+  std::thread runner([&] { bridge.Run([&] { return stop.load(); }); });
   Bytes d;
   d.U32(1).U8(1).Object("x", 1, 2, 3, 0, 0, 0);
   SendTo(bridge.port(), d.bytes());

@@ -47,7 +47,8 @@ ReplayClock SteadyReplayClock() {
 }
 
 ReplayResult ReplayCsv(const CsvRecording& recording, const ReplayOptions& options, const ReplayClock& clock,
-                       const std::function<void(const CsvFrame&)>& on_frame, const std::atomic<bool>* stop) {
+                       const std::function<void(const CsvFrame&)>& on_frame, const StopPredicate& stop_requested) {
+  auto stop = [&] { return stop_requested && stop_requested(); };
   options.Validate();
   constexpr int64_t kSliceNs = 100'000'000;
   ReplayResult result;
@@ -57,7 +58,7 @@ ReplayResult ReplayCsv(const CsvRecording& recording, const ReplayOptions& optio
                                    static_cast<long double>(options.speed);
   const int64_t start_ns = clock.now_ns();
   for (const CsvFrame& frame : recording.frames) {
-    if (stop != nullptr && stop->load()) {
+    if (stop()) {
       result.stopped = true;
       break;
     }
@@ -65,10 +66,10 @@ ReplayResult ReplayCsv(const CsvRecording& recording, const ReplayOptions& optio
       const int64_t due_ns =
           start_ns + static_cast<int64_t>(std::llround(static_cast<long double>(frame.frame_number - frame0) * ns_per_frame));
       for (int64_t now = clock.now_ns(); now < due_ns; now = clock.now_ns()) {
-        if (stop != nullptr && stop->load()) break;
+        if (stop()) break;
         clock.sleep_until(std::min(due_ns, now + kSliceNs));
       }
-      if (stop != nullptr && stop->load()) {
+      if (stop()) {
         result.stopped = true;
         break;
       }

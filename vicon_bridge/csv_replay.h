@@ -6,7 +6,6 @@
 // accumulate. The clock is injected so tests run on a fake clock.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -37,10 +36,14 @@ struct ReplayResult {
   bool stopped = false;          // `stop` was set before the end
 };
 
-// Calls `on_frame` for each frame at its due time. Stops early when `stop`
-// (if given) becomes true; sleeps are cut into <= 100 ms slices to notice it.
+// Returns true once the caller wants to stop (e.g. common::StopRequested).
+using StopPredicate = std::function<bool()>;
+
+// Calls `on_frame` for each frame at its due time. Stops early when
+// `stop_requested` (if given) returns true; sleeps are cut into <= 100 ms
+// slices to notice it.
 ReplayResult ReplayCsv(const CsvRecording& recording, const ReplayOptions& options, const ReplayClock& clock,
                        const std::function<void(const CsvFrame&)>& on_frame,
-                       const std::atomic<bool>* stop = nullptr);
+                       const StopPredicate& stop_requested = {});
 
 }  // namespace swarm::vicon

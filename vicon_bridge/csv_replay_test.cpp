@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 
 namespace swarm::vicon {
@@ -87,7 +88,7 @@ TEST(CsvReplay, StopFlagEndsEarly) {
       [&](const CsvFrame&) {
         if (++n == 2) stop = true;
       },
-      &stop);
+      [&] { return stop.load(); });
   EXPECT_EQ(result.frames_played, 2u);
   EXPECT_TRUE(result.stopped);
 }

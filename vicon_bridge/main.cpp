@@ -10,23 +10,20 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include <atomic>
 #include <chrono>
-#include <thread>
-#include <csignal>
-#include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "common/dds_cli.h"
+#include "common/logging.h"
+#include "common/signals.h"
 #include "swarm_dds/participant.h"
 #include "vicon_bridge/bridge.h"
 #include "vicon_bridge/csv_recording.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void OnSignal(int) { g_stop = true; }
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -45,10 +42,7 @@ int main(int argc, char** argv) {
   std::string speed = "1";
   std::vector<std::string> maps;
   bool pass_unmapped = false;
-  std::string dds_vendor = "fastdds";
-  int domain = 0;
-  std::string dds_config;
-  std::string log_level = "info";
+  common::DdsCliOptions dds_cli;
   double stats_period_s = 5.0;
   bool keep_absent = false;
   double wait_for_reader_s = -1;  // default: 0 for udp, 3 for csv
@@ -65,20 +59,16 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);  // one value per --map, so a following FILE stays positional
   app.add_flag("--pass-unmapped", pass_unmapped, "with --map, also publish unmapped subjects under their own name");
   app.add_flag("--no-absent-occluded", keep_absent, "do not publish subjects missing from a frame as occluded (udp)");
-  app.add_option("--dds", dds_vendor, "DDS vendor")->check(CLI::IsMember({"fastdds", "cyclonedds"}));
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--dds-config", dds_config, "vendor XML config file");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  common::AddDdsCliOptions(app, dds_cli);  // --dds, --domain, --dds-config, --log-level
   app.add_option("--stats-period-s", stats_period_s, "seconds between stream stats lines");
   app.add_option("--wait-for-reader-s", wait_for_reader_s,
                  "before publishing, wait up to this long for a matched mocap/pose reader (default: udp 0, csv 3)");
   CLI11_PARSE(app, argc, argv);
 
-  spdlog::set_level(spdlog::level::from_str(log_level));
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-
   try {
+    common::SetupLogging("vicon_bridge", dds_cli.log_level);
+    common::InstallStopSignals();
+
     vicon::SubjectMap subjects;
     for (const std::string& m : maps) {
       if (m.find('=') == std::string::npos && (EndsWith(m, ".yaml") || EndsWith(m, ".yml"))) {
@@ -109,17 +99,12 @@ int main(int argc, char** argv) {
                    recording->subjects.size(), recording->frames.size(), recording->frame_rate_hz);
     }
 
-    dds::ParticipantOptions participant_options;
-    participant_options.vendor = dds::ParseVendor(dds_vendor);
-    participant_options.domain_id = domain;
-    participant_options.name = "vicon_bridge";
-    participant_options.config_file = dds_config;
-    auto participant = dds::Participant::Create(participant_options);
+    auto participant = dds::Participant::Create(common::MakeParticipantOptions(dds_cli, "vicon_bridge"));
     dds::Writer<wire::MocapPose> writer(*participant);
     // Best-effort samples written before discovery matches a reader are
     // lost; a replay waits (briefly) so a recorder gets the first frames.
     if (wait_for_reader_s < 0) wait_for_reader_s = source == "csv" ? 3.0 : 0.0;
-    for (double waited_s = 0; waited_s < wait_for_reader_s && writer.MatchedReaders() == 0 && !g_stop;
+    for (double waited_s = 0; waited_s < wait_for_reader_s && writer.MatchedReaders() == 0 && !common::StopRequested();
          waited_s += 0.01) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -132,11 +117,11 @@ int main(int argc, char** argv) {
       vicon::UdpBridge bridge(udp_options, std::move(subjects), sink,
                               [](const std::string& line) { spdlog::info("stats {}", line); });
       spdlog::info("listening on {}:{} (Tracker rate {} Hz), publishing mocap/pose via {} domain {}", bind_address,
-                   bridge.port(), rate_hz, dds_vendor, domain);
-      bridge.Run(g_stop);
+                   bridge.port(), rate_hz, dds_cli.dds, dds_cli.domain);
+      bridge.Run(common::StopRequested);
     } else {
       const vicon::CsvBridgeResult result = vicon::ReplayCsvToSink(
-          *recording, replay_options, vicon::SteadyReplayClock(), std::move(subjects), sink, &g_stop);
+          *recording, replay_options, vicon::SteadyReplayClock(), std::move(subjects), sink, common::StopRequested);
       spdlog::info("stats {}", result.SummaryLine());
     }
     if (write_failures > 0) spdlog::warn("DDS write failures: {}", write_failures);
