@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/clock.h"
 #include "swarm_dds/participant.h"
 #include "vicon_bridge/bridge.h"
 #include "vicon_bridge/tracker_packet.h"
@@ -145,7 +146,7 @@ void BenchUdpToDds(dds::Vendor writer_vendor, dds::Vendor reader_vendor, int sub
     const auto datagrams = FrameDatagrams(first_frame + k, subjects);
     {
       std::lock_guard<std::mutex> lock(mutex);
-      sent_ns[k] = vicon::RealtimeNowNs();
+      sent_ns[k] = common::RealtimeNowNs();
     }
     for (const auto& d : datagrams) {
       ::sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/clock.h"
+
 namespace swarm::vicon {
 
 void UdpBridgeOptions::Validate() const {
@@ -39,7 +41,7 @@ bool UdpBridge::PollOnce(int timeout_ms) {
   int64_t recv_ns = 0;
   const bool got = receiver_.Receive(buffer_, recv_ns, timeout_ms);
   if (got) HandleDatagram(buffer_, recv_ns);
-  MaybeReportStats(RealtimeNowNs());
+  MaybeReportStats(common::RealtimeNowNs());
   return got;
 }
 
@@ -57,7 +59,7 @@ void UdpBridge::MaybeReportStats(int64_t now_ns) {
 
 void UdpBridge::Run(const StopPredicate& stop_requested) {
   while (!stop_requested()) PollOnce(100);
-  if (stats_sink_) stats_sink_(SummaryLine(RealtimeNowNs()));
+  if (stats_sink_) stats_sink_(SummaryLine(common::RealtimeNowNs()));
 }
 
 std::string UdpBridge::SummaryLine(int64_t now_ns) {

@@ -20,14 +20,17 @@
 #include <mutex>
 #include <thread>
 
+#include "common/clock.h"
 #include "swarm_dds/participant.h"
 #include "vicon_bridge/bridge.h"
 #include "vicon_bridge/test_bytes.h"
+#include "vicon_bridge/test_udp.h"
 
 namespace swarm::vicon {
 namespace {
 
 using testing::Bytes;
+using testing::SendToLoopback;
 using namespace std::chrono_literals;
 
 class PoseCollector {
@@ -70,15 +73,6 @@ std::unique_ptr<dds::Participant> Join(dds::Vendor vendor, int domain) {
   return dds::Participant::Create(options);
 }
 
-void SendTo(int port, const std::vector<uint8_t>& bytes) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<uint16_t>(port));
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
-  ::close(fd);
-}
 
 template <typename Pred>
 bool WaitUntil(Pred pred, std::chrono::milliseconds timeout = 20s) {
@@ -115,9 +109,9 @@ void RunEndToEnd(dds::Vendor writer_vendor, dds::Vendor reader_vendor, int domai
   d1.Object("wand", 1, 2, 3, 0, 0, 0);
   d2.U32(700).U8(1).Object("epuck12", -100.0, 200.0, 25.0, 0.0, 0.0, -2.0);
   d3.U32(701).U8(2).Object("epuck11", 1235.5, -678.0, 25.0, 0.0, 0.0, 1.0).Object("epuck12", 0, 0, 0, 0, 0, 0);
-  const int64_t before_ns = RealtimeNowNs();
+  const int64_t before_ns = common::RealtimeNowNs();
   for (const auto* d : {&d1, &d2, &d3}) {
-    SendTo(bridge.port(), d->bytes());
+    ASSERT_TRUE(SendToLoopback(bridge.port(), d->bytes()));
     ASSERT_TRUE(bridge.PollOnce(5000));
     std::this_thread::sleep_for(5ms);  // best effort: do not outrun a slow reader
   }
@@ -153,7 +147,7 @@ void RunEndToEnd(dds::Vendor writer_vendor, dds::Vendor reader_vendor, int domai
   // The DDS source timestamp is the bridge's write time: just after receipt.
   for (const auto& info : collector.infos()) {
     EXPECT_GE(info.source_timestamp_ns, before_ns - 1'000'000);
-    EXPECT_LE(info.source_timestamp_ns, RealtimeNowNs() + 1'000'000);
+    EXPECT_LE(info.source_timestamp_ns, common::RealtimeNowNs() + 1'000'000);
   }
 }
 
@@ -225,7 +219,7 @@ TEST(ViconBridgeDds, ExecutableUdpStreamStatsAndCleanSigint) {
   while (collector.samples().size() < 20 && std::chrono::steady_clock::now() < end) {
     Bytes d;
     d.U32(frame++).U8(1).Object("epuck11", 500, 600, 20, 0, 0, 0);
-    SendTo(port, d.bytes());
+    SendToLoopback(port, d.bytes());
     std::this_thread::sleep_for(5ms);
   }
   std::this_thread::sleep_for(300ms);  // at least one periodic stats line

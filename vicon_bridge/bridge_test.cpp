@@ -1,9 +1,5 @@
 #include "vicon_bridge/bridge.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -11,22 +7,16 @@
 #include <cmath>
 #include <thread>
 
+#include "common/clock.h"
 #include "vicon_bridge/test_bytes.h"
+#include "vicon_bridge/test_udp.h"
 
 namespace swarm::vicon {
 namespace {
 
 using testing::Bytes;
+using testing::SendToLoopback;
 
-void SendTo(int port, const std::vector<uint8_t>& bytes) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<uint16_t>(port));
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
-  ::close(fd);
-}
 
 UdpBridgeOptions LoopbackOptions() {
   UdpBridgeOptions options;
@@ -49,7 +39,7 @@ TEST(UdpBridge, LoopbackDatagramsToSamples) {
   junk.U32(501).U8(3).Object("epuck11", 1, 1, 1, 0, 0, 0);  // declares 3, has 1: rejected
   c.U32(503).U8(1).Object("epuck11", 1001, 2001, 30, 0, 0, 0.25);  // epuck12 absent
   for (const auto* d : {&a, &b, &junk, &c}) {
-    SendTo(bridge.port(), d->bytes());
+    ASSERT_TRUE(SendToLoopback(bridge.port(), d->bytes()));
     ASSERT_TRUE(bridge.PollOnce(2000));
   }
   ASSERT_EQ(got.size(), 3u);
@@ -62,7 +52,7 @@ TEST(UdpBridge, LoopbackDatagramsToSamples) {
   EXPECT_EQ(got[2].frame, 503u);
   EXPECT_EQ(bridge.stats().totals().rejected_truncated, 1u);
   EXPECT_EQ(bridge.stats().totals().frame_gaps, 2u);  // 501 (rejected) and 502 never arrived intact
-  const std::string summary = bridge.SummaryLine(RealtimeNowNs());
+  const std::string summary = bridge.SummaryLine(common::RealtimeNowNs());
   EXPECT_NE(summary.find("filtered=1"), std::string::npos) << summary;
 }
 
@@ -74,7 +64,7 @@ TEST(UdpBridge, RunStopsOnFlagAndReportsFinalStats) {
   std::thread runner([&] { bridge.Run([&] { return stop.load(); }); });
   Bytes d;
   d.U32(1).U8(1).Object("x", 1, 2, 3, 0, 0, 0);
-  SendTo(bridge.port(), d.bytes());
+  ASSERT_TRUE(SendToLoopback(bridge.port(), d.bytes()));
   while (bridge.stats().totals().datagrams == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   stop = true;
   runner.join();

@@ -8,8 +8,9 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <stdexcept>
+
+#include "common/clock.h"
 
 namespace swarm::vicon {
 namespace {
@@ -19,12 +20,6 @@ std::runtime_error SystemError(const std::string& what) {
 }
 
 }  // namespace
-
-int64_t RealtimeNowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 void UdpReceiverOptions::Validate() const {
   if (port < 0 || port > 65535) throw std::invalid_argument("--port: must be 0..65535, got " + std::to_string(port));
@@ -99,10 +94,10 @@ bool UdpReceiver::Receive(std::vector<uint8_t>& datagram, int64_t& recv_ns, int 
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
       timespec ts{};
       std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
-      recv_ns = static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+      recv_ns = common::ToNs(ts);
     }
   }
-  if (recv_ns == 0) recv_ns = RealtimeNowNs();
+  if (recv_ns == 0) recv_ns = common::RealtimeNowNs();
   return true;
 }
 

@@ -40,7 +40,4 @@ class UdpReceiver {
   int port_ = 0;
 };
 
-// CLOCK_REALTIME in ns (the clock SO_TIMESTAMPNS uses).
-int64_t RealtimeNowNs();
-
 }  // namespace swarm::vicon

@@ -1,26 +1,16 @@
 #include "vicon_bridge/udp_receiver.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "common/clock.h"
+#include "vicon_bridge/test_udp.h"
 
 namespace swarm::vicon {
 namespace {
 
-void SendTo(int port, const std::vector<uint8_t>& bytes) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  ASSERT_GE(fd, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<uint16_t>(port));
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
-            static_cast<ssize_t>(bytes.size()));
-  ::close(fd);
-}
+using testing::SendToLoopback;
+
 
 TEST(UdpReceiver, ReceivesWithKernelTimestamp) {
   UdpReceiverOptions options;
@@ -28,14 +18,14 @@ TEST(UdpReceiver, ReceivesWithKernelTimestamp) {
   options.port = 0;
   UdpReceiver rx(options);
   ASSERT_GT(rx.port(), 0);
-  const int64_t before = RealtimeNowNs();
-  SendTo(rx.port(), {1, 2, 3, 4, 5, 6});
+  const int64_t before = common::RealtimeNowNs();
+  ASSERT_TRUE(SendToLoopback(rx.port(), {1, 2, 3, 4, 5, 6}));
   std::vector<uint8_t> got;
   int64_t recv_ns = 0;
   ASSERT_TRUE(rx.Receive(got, recv_ns, 2000));
   EXPECT_EQ(got, (std::vector<uint8_t>{1, 2, 3, 4, 5, 6}));
   EXPECT_GE(recv_ns, before);
-  EXPECT_LE(recv_ns, RealtimeNowNs());
+  EXPECT_LE(recv_ns, common::RealtimeNowNs());
 }
 
 TEST(UdpReceiver, EmptyDatagramAndTimeout) {
@@ -46,7 +36,7 @@ TEST(UdpReceiver, EmptyDatagramAndTimeout) {
   std::vector<uint8_t> got{9};
   int64_t recv_ns = 0;
   EXPECT_FALSE(rx.Receive(got, recv_ns, 10));
-  SendTo(rx.port(), {});
+  ASSERT_TRUE(SendToLoopback(rx.port(), {}));
   ASSERT_TRUE(rx.Receive(got, recv_ns, 2000));
   EXPECT_TRUE(got.empty());
 }
