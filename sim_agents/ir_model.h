@@ -38,7 +38,7 @@ class IrModel {
     const size_t k = static_cast<size_t>(u);
     const double mean = lut_mean_[k] + (u - static_cast<double>(k)) * (lut_mean_[k + 1] - lut_mean_[k]);
     double v = mean;
-    if (noise_scale_ > 0.0) v += mean * lut_rel_sd_[k] * rng.Gaussian();
+    if (noise_scale_ > 0.0) v += mean * lut_rel_sd_[k] * rng.FastGaussian();
     if (v <= 0.0) return 0;
     if (v >= 4095.0) return 4095;
     return static_cast<uint16_t>(v + 0.5);

@@ -34,10 +34,11 @@ struct WheelTravel {
 };
 
 // `t_s` is the trial time (battery fade), `dt_s` the nominal tick. Draws the
-// loop jitter and the wheel noise from `rng` (always the same number of draws).
+// loop jitter and the wheel noise from `rng` (always the same number of
+// draws; Rng::FastGaussian, an Irwin-Hall approximation of the normal).
 inline WheelTravel DriveTick(const DriveErrors& e, const OdometryErrorSpec& spec, double left_m_s,
                              double right_m_s, double t_s, double dt_s, Rng& rng) {
-  const double jitter = spec.loop_jitter_sd * rng.Gaussian();
+  const double jitter = spec.loop_jitter_sd * rng.FastGaussian();
   const double dt = dt_s * e.loop_period_ratio * (jitter > -0.9 ? 1.0 + jitter : 0.1);
   double battery = 1.0 - e.battery_fade_per_min * (t_s / 60.0);
   battery = battery < 0.1 ? 0.1 : battery;
@@ -50,8 +51,8 @@ inline WheelTravel DriveTick(const DriveErrors& e, const OdometryErrorSpec& spec
   const double r = e.wheel_diameter_ratio;
   const double gl = w.steps_left_m * (2.0 / (1.0 + r));
   const double gr = w.steps_right_m * (2.0 * r / (1.0 + r));
-  const double nl = rng.Gaussian();
-  const double nr = rng.Gaussian();
+  const double nl = rng.FastGaussian();
+  const double nr = rng.FastGaussian();
   w.ground_left_m = gl + std::sqrt(spec.slip_variance_m * std::fabs(gl)) * nl;
   w.ground_right_m = gr + std::sqrt(spec.slip_variance_m * std::fabs(gr)) * nr;
   return w;

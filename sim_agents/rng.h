@@ -72,6 +72,17 @@ class Rng {
     return u * m;
   }
   double Gaussian(double mean, double sd) { return mean + sd * Gaussian(); }
+  // Approximately standard normal, for per-tick noise: the sum of four
+  // uniforms (Irwin-Hall), scaled to unit variance. Bounded at +/-3.46 sd;
+  // about 5x cheaper than Gaussian() (no log, no sqrt, no rejection).
+  double FastGaussian() {
+    const uint64_t a = Next();
+    const uint64_t b = Next();
+    constexpr double k = 0x1.0p-32;
+    const double sum = static_cast<double>(a >> 32) + static_cast<double>(a & 0xFFFFFFFFull) +
+                       static_cast<double>(b >> 32) + static_cast<double>(b & 0xFFFFFFFFull);
+    return (sum * k - 2.0) * 1.7320508075688772;
+  }
   bool Bernoulli(double p) { return Uniform() < p; }
 
  private:

@@ -32,8 +32,11 @@ World::World(const SimSpec& spec)
   const size_t n = spec.robots.size();
   pos_.resize(n);
   yaw_.resize(n);
+  cos_.resize(n);
+  sin_.resize(n);
   active_.assign(n, 0);
   active_sim_.assign(n, 0);
+  clearance_m_.assign(n, 0.0);
   robots_.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const RobotSpec& rs = spec.robots[i];
@@ -46,6 +49,8 @@ World::World(const SimSpec& spec)
     robots_.push_back(r);
     pos_[i] = {rs.start.x_m, rs.start.y_m};
     yaw_[i] = WrapAngle(rs.start.yaw_rad);
+    cos_[i] = std::cos(yaw_[i]);
+    sin_[i] = std::sin(yaw_[i]);
     if (rs.body != BodyKind::kReal) {
       active_[i] = 1;
       active_sim_[i] = 1;
@@ -60,10 +65,13 @@ void World::EnsureGrid() {
   grid_dirty_ = false;
 }
 
-void World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir) {
+double World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir) {
   ir.fill(0);
   const Vec2 p = pos_[i];
   const double reach2 = ir_reach_m_ * ir_reach_m_;
+  double wall_min2 = reach2;  // nearest wall (squared), capped at the reach
+  double disc_min2 = kNoHit;  // nearest disc centre (squared)
+  bool capped = false;
   // Candidates: walls and discs the IR of this robot can reach.
   uint32_t walls[32];
   uint32_t discs[32];
@@ -72,8 +80,15 @@ void World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_
   const Segment* wall_data = arena_.walls().data();
   if (with_walls) {
     const int c = grid_.Cell(p);
-    for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c) && nw < 32; ++w) {
-      if (DistanceToSegment2(wall_data[*w], p) <= reach2) walls[nw++] = *w;
+    for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c); ++w) {
+      const double d2 = DistanceToSegment2(wall_data[*w], p);
+      if (d2 > reach2) continue;
+      wall_min2 = std::min(wall_min2, d2);
+      if (nw < 32) {
+        walls[nw++] = *w;
+      } else {
+        capped = true;
+      }
     }
   }
   const double disc_reach = ir_reach_m_ + radius_m_;
@@ -85,13 +100,26 @@ void World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_
       for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
         const size_t j = static_cast<size_t>(jj);
         if (j == i || (!with_real && !active_sim_[j])) continue;
-        if (Norm2(pos_[j] - p) <= disc_reach2 && nd < 32) discs[nd++] = static_cast<uint32_t>(j);
+        const double d2 = Norm2(pos_[j] - p);
+        if (d2 > disc_reach2) continue;
+        disc_min2 = std::min(disc_min2, d2);
+        if (nd < 32) {
+          discs[nd++] = static_cast<uint32_t>(j);
+        } else {
+          capped = true;
+        }
       }
     }
   }
-  if (nw == 0 && nd == 0) return;  // the common case: nothing in range
-  const double c = std::cos(yaw_[i]);
-  const double s = std::sin(yaw_[i]);
+  // Everything closer than the reach was seen, so the clearance is exact up
+  // to the reach (a robot beyond disc_reach is farther than reach - r away).
+  const double clearance =
+      capped ? 0.0
+             : std::min(std::sqrt(wall_min2) - radius_m_,
+                        std::min(ir_reach_m_, std::sqrt(std::min(disc_min2, disc_reach2)) - radius_m_) - radius_m_);
+  if (nw == 0 && nd == 0) return clearance;  // the common case: nothing in range
+  const double c = cos_[i];
+  const double s = sin_[i];
   const double ring = spec_.ir.ring_radius_m;
   Rng& rng = robots_[i].sensor_rng;
   for (size_t k = 0; k < 8; ++k) {
@@ -103,11 +131,12 @@ void World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_
     for (int j = 0; j < nd; ++j) best = std::min(best, RayCircle(o, d, pos_[discs[j]], radius_m_));
     ir[k] = ir_.Sample(best, rng);
   }
+  return clearance;
 }
 
 void World::Sense(size_t i, controller::SensorFrame& frame) {
   EnsureGrid();
-  CastIr(i, true, true, frame.ir);
+  clearance_m_[i] = CastIr(i, true, true, frame.ir);
   Robot& r = robots_[i];
   frame.camera = wire::CameraClass::kNone;
   if (r.camera_pending && tick_ >= r.camera_due_tick) {
@@ -130,7 +159,7 @@ CameraShot World::TakeShot(size_t i) {
   CameraShot shot;
   shot.request_tick = tick_;
   const Vec2 p = pos_[i];
-  const Vec2 f{std::cos(yaw_[i]), std::sin(yaw_[i])};
+  const Vec2 f{cos_[i], sin_[i]};
   const Vec2 o = p + radius_m_ * f;
   const double half_fov = 0.5 * spec_.camera.fov_rad;
   const double range = spec_.camera.range_m;
@@ -205,9 +234,23 @@ bool World::TryMove(size_t i, Vec2 target) {
 }
 
 void World::MoveWithContacts(size_t i, Vec2 delta) {
+  const double clearance = clearance_m_[i];
+  clearance_m_[i] = 0.0;  // valid for this step only
   if (delta.x == 0.0 && delta.y == 0.0) return;
+  double len2 = Norm2(delta);
+  if (len2 > kMaxStepM * kMaxStepM) {
+    delta = (kMaxStepM / std::sqrt(len2)) * delta;
+    len2 = kMaxStepM * kMaxStepM;
+  }
   const Vec2 p = pos_[i];
   Robot& r = robots_[i];
+  // Neighbours that moved before this robot in this tick moved at most
+  // kMaxStepM each, so a move shorter than clearance - kMaxStepM is free.
+  if (len2 < (clearance - kMaxStepM) * (clearance - kMaxStepM) && clearance > kMaxStepM) {
+    pos_[i] = p + delta;
+    r.true_distance_m += std::sqrt(len2);
+    return;
+  }
   if (TryMove(i, p + delta)) {
     r.true_distance_m += Norm(delta);
     return;
@@ -271,12 +314,31 @@ void World::Step(const std::vector<controller::WheelCommand>& commands) {
     r.steps_right += w.steps_right_m / step_len_m_;
     const double d = 0.5 * (w.ground_left_m + w.ground_right_m);
     const double dyaw = (w.ground_right_m - w.ground_left_m) / (axle * r.errors.wheelbase_ratio);
-    const double mid = yaw_[i] + 0.5 * dyaw;
+    // Rotate (cos, sin) by dyaw / 2 to the midpoint heading, move along it,
+    // rotate by dyaw / 2 again. |dyaw| is about 0.017 rad at most per tick:
+    // the series below are exact to < 1e-15 there.
+    const double h = 0.5 * dyaw;
+    double ch, sh;
+    if (std::fabs(h) < 0.05) {
+      const double h2 = h * h;
+      ch = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0)));
+      sh = h * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0))));
+    } else {
+      ch = std::cos(h);
+      sh = std::sin(h);
+    }
+    const double cm = cos_[i] * ch - sin_[i] * sh;
+    const double sm = sin_[i] * ch + cos_[i] * sh;
+    double c = cm * ch - sm * sh;
+    double s = sm * ch + cm * sh;
+    const double renorm = 1.5 - 0.5 * (c * c + s * s);  // one Newton step back to |(c, s)| = 1
+    cos_[i] = c * renorm;
+    sin_[i] = s * renorm;
     double yaw = yaw_[i] + dyaw;  // |dyaw| is tiny: one wrap suffices
     if (yaw > kPi) yaw -= 2.0 * kPi;
     if (yaw < -kPi) yaw += 2.0 * kPi;
     yaw_[i] = yaw;
-    MoveWithContacts(i, {d * std::cos(mid), d * std::sin(mid)});
+    MoveWithContacts(i, {d * cm, d * sm});
   }
   ++tick_;
   grid_dirty_ = true;
@@ -286,13 +348,15 @@ void World::SetExternalPose(size_t i, const wire::Pose2D& pose_W) {
   if (active_sim_[i]) return;
   pos_[i] = {pose_W.x_m, pose_W.y_m};
   yaw_[i] = WrapAngle(pose_W.yaw_rad);
+  cos_[i] = std::cos(yaw_[i]);
+  sin_[i] = std::sin(yaw_[i]);
   active_[i] = 1;
   grid_dirty_ = true;
 }
 
 size_t World::bytes_per_robot() const {
   const size_t n = std::max<size_t>(1, robots_.size());
-  return sizeof(Robot) + sizeof(Vec2) + sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
+  return sizeof(Robot) + sizeof(Vec2) + 3 * sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
          grid_.bytes() / n;
 }
 

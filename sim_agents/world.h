@@ -8,6 +8,9 @@
 // and a wall, overlap: a body pushing an obstacle slips along it or stalls,
 // while its motors (and step counters) keep turning.
 //
+// A body moves at most kMaxStepM per tick (0.5 m/s; the e-puck's top speed
+// is 0.13 m/s): longer commanded moves are cut to it.
+//
 // Robots of BodyKind::kReal are not simulated: their discs follow poses set
 // by SetExternalPose (from mocap) and act as moving obstacles.
 //
@@ -40,6 +43,8 @@ struct CameraShot {
   double distance_m = 0.0;
   uint64_t request_tick = 0;
 };
+
+inline constexpr double kMaxStepM = 0.005;
 
 class World {
  public:
@@ -101,7 +106,8 @@ class World {
   void EnsureGrid();
   // IR of robot i against walls (if with_walls) and the discs of other
   // robots (only simulated ones if !with_real).
-  void CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir);
+  // Also returns the clearance (see clearance_m_) when with_walls.
+  double CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir);
   CameraShot TakeShot(size_t i);
   // Moves robot i by `delta` without overlap; returns the accepted fraction.
   bool TryMove(size_t i, Vec2 target);
@@ -119,10 +125,18 @@ class World {
   uint64_t tick_ = 0;
   std::vector<Vec2> pos_;
   std::vector<double> yaw_;
+  // cos / sin of yaw_, carried along by small rotations each tick (a sin/cos
+  // call per robot per tick was the world's largest cost).
+  std::vector<double> cos_;
+  std::vector<double> sin_;
   std::vector<uint8_t> active_;      // has a disc (all robots; real ones once seen)
   std::vector<uint8_t> active_sim_;  // simulated body
   std::vector<Robot> robots_;
   std::array<Vec2, 8> ir_dir_body_;  // unit ray directions in the body frame
+  // Free distance around each robot found by its last Sense() (walls and
+  // discs), valid for the next Step() only: a move shorter than it minus
+  // what the neighbours can move meanwhile needs no contact check.
+  std::vector<double> clearance_m_;
 };
 
 }  // namespace swarm::sim
