@@ -9,6 +9,13 @@ if(TARGET swarm_vicon_bridge AND TARGET swarm_dds)
   target_link_libraries(vicon_bench PRIVATE swarm_vicon_bridge swarm_dds)
 endif()
 
+# sim_agents: ./swarm bench sim (bench/sim.sh)
+if(TARGET swarm_sim)
+  add_executable(sim_bench sim_bench.cpp)
+  target_compile_options(sim_bench PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(sim_bench PRIVATE swarm_sim)
+endif()
+
 # swarm_dds: ./swarm bench dds (bench/dds.sh)
 if(TARGET swarm_dds AND TARGET swarm_common)
   add_executable(dds_bench dds_bench.cpp)
