@@ -61,3 +61,8 @@ if(TARGET robot_agent_test)
     ROBOT_AGENT_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/controller/testdata")
 endif()
 
+
+# e-puck hardware (issue 9): camera library + calibrate-camera, and the
+# `epuck-spi` body library with its own test binary (epuck_body_test).
+add_subdirectory(camera)
+include(body/epuck_spi.cmake)

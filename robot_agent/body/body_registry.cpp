@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "robot_agent/body/epuck_spi_body.h"
 #include "robot_agent/body/replay_body.h"
 
 namespace swarm::body {
@@ -33,6 +34,7 @@ namespace {
 // One line per body. Other bodies (sim, epuck-spi) add theirs here.
 void RegisterBuiltinBodies(BodyRegistry& r) {
   r.Add("replay", MakeReplayBody);
+  r.Add("epuck-spi", MakeEpuckSpiBody);
 }
 
 }  // namespace

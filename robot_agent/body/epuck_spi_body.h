@@ -71,10 +71,18 @@ class EpuckSpiBody final : public Body {
   std::string last_fault_;
 };
 
-// Builds the body for a robot YAML: SpidevDevice on spi.device and, unless
-// camera.enabled is false, the V4L2 camera with the classifier configured
-// from the same file (camera_config.h). Throws with a message naming the
-// file/key or device on any error.
-std::unique_ptr<Body> MakeEpuckSpiBody(const std::string& robot_yaml);
+struct BodyContext;  // robot_agent/body/body_registry.h
+
+// The `epuck-spi` factory of the body registry (`--body epuck-spi --config
+// ROBOT.yaml`): SpidevDevice on spi.device and, unless camera.enabled is
+// false, the V4L2 camera with the classifier configured from the same file
+// (camera_config.h). An empty config file means all defaults. Options
+// (`--body-opt key=value`):
+//   spi=fake          the dsPIC test double instead of spidev (a dry run on
+//                     a desktop: the wheels "turn", IR reads 0)
+//   spi_device=PATH   overrides spi.device
+//   camera=off        no camera (the controller's camera timeout decides)
+// Throws with a message naming the file/key, option or device on any error.
+std::unique_ptr<Body> MakeEpuckSpiBody(const BodyContext& context);
 
 }  // namespace swarm::body

@@ -5,7 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "robot_agent/body/body_registry.h"
 #include "robot_agent/body/spi_fake_dspic.h"
+#include "robot_agent/body/spi_spidev.h"
 
 namespace swarm::body {
 namespace {
@@ -188,6 +190,43 @@ TEST(EpuckSpiBody, RejectsInvalidConfigAndMissingDevice) {
   EXPECT_THROW(EpuckSpiBody({}, nullptr, nullptr), std::invalid_argument);
   EXPECT_EQ(Rig().body->name(), "epuck-spi");
   EXPECT_FALSE(Rig().body->paces_loop());
+}
+
+TEST(MakeEpuckSpiBody, DryRunWithTheFakeDspic) {
+  BodyContext context;
+  context.robot_id = "epuck-1";
+  context.options = {{"spi", "fake"}, {"camera", "off"}};
+  auto body = MakeEpuckSpiBody(context);
+  EXPECT_EQ(body->name(), "epuck-spi");
+  body->Exchange(Forward(0.1));
+  const auto frame = body->Exchange(Forward(0.1));
+  ASSERT_TRUE(frame.steps.has_value());
+  EXPECT_EQ((*frame.steps)[0], 6);  // 600 steps/s for one 10 ms tick
+}
+
+TEST(MakeEpuckSpiBody, RealDeviceErrorsNameTheDevice) {
+  BodyContext context;
+  context.options = {{"spi_device", "/dev/spidev-missing.3"}, {"camera", "off"}};
+  try {
+    MakeEpuckSpiBody(context);
+    FAIL();
+  } catch (const spi::SpiError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/spidev-missing.3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MakeEpuckSpiBody, UnknownOptionsAndBadConfigFilesAreErrors) {
+  BodyContext context;
+  context.options = {{"spi", "real-fast"}};
+  EXPECT_THROW(MakeEpuckSpiBody(context), std::invalid_argument);
+  context.options = {};
+  context.config_file = "/nonexistent/epuck.yaml";
+  try {
+    MakeEpuckSpiBody(context);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/epuck.yaml"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

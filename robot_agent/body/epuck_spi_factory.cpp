@@ -2,23 +2,46 @@
 // robot YAML. Kept apart from epuck_spi_body.cpp so that file (and its tests)
 // never touch a device.
 #include <memory>
+#include <stdexcept>
 
+#include "robot_agent/body/body_registry.h"
 #include "robot_agent/body/epuck_spi_body.h"
+#include "robot_agent/body/spi_fake_dspic.h"
 #include "robot_agent/camera/async_camera.h"
 #include "robot_agent/camera/camera_config.h"
 #include "robot_agent/camera/frame_source.h"
 
 namespace swarm::body {
 
-std::unique_ptr<Body> MakeEpuckSpiBody(const std::string& robot_yaml) {
-  const EpuckSpiConfig config = LoadEpuckSpiConfig(robot_yaml);
-  std::unique_ptr<camera::Camera> cam;
-  if (config.camera_enabled) {
-    const camera::CameraConfig cc = camera::LoadCameraConfig(robot_yaml);
-    cam = std::make_unique<camera::AsyncCamera>(std::make_unique<camera::VideoCaptureSource>(cc.capture), cc.classifier,
-                                                cc.capture.flush_frames);
+std::unique_ptr<Body> MakeEpuckSpiBody(const BodyContext& context) {
+  for (const auto& [key, value] : context.options) {
+    const bool known = (key == "spi" && value == "fake") || key == "spi_device" || (key == "camera" && value == "off");
+    if (!known) {
+      throw std::invalid_argument("--body-opt " + key + "=" + value +
+                                  ": not an epuck-spi option (spi=fake, spi_device=PATH, camera=off)");
+    }
   }
-  return std::make_unique<EpuckSpiBody>(config, std::make_unique<spi::SpidevDevice>(config.spi), std::move(cam));
+  EpuckSpiConfig config;
+  camera::CameraConfig camera_config;
+  if (!context.config_file.empty()) {
+    config = LoadEpuckSpiConfig(context.config_file);
+    camera_config = camera::LoadCameraConfig(context.config_file);
+  }
+  if (auto it = context.options.find("spi_device"); it != context.options.end()) config.spi.path = it->second;
+  if (context.options.count("camera")) config.camera_enabled = false;
+
+  std::unique_ptr<camera::Camera> cam;
+  if (config.camera_enabled && camera_config.enabled) {
+    cam = std::make_unique<camera::AsyncCamera>(std::make_unique<camera::VideoCaptureSource>(camera_config.capture),
+                                                camera_config.classifier, camera_config.capture.flush_frames);
+  }
+  std::unique_ptr<spi::SpiDevice> device;
+  if (context.options.count("spi")) {
+    device = std::make_unique<spi::FakeDspic>();
+  } else {
+    device = std::make_unique<spi::SpidevDevice>(config.spi);
+  }
+  return std::make_unique<EpuckSpiBody>(config, std::move(device), std::move(cam));
 }
 
 }  // namespace swarm::body
