@@ -31,10 +31,18 @@ target_link_libraries(robot_agent_bodies PUBLIC swarm_controller yaml-cpp)
 add_library(robot_agent_core STATIC
   agent/agent_core.cpp
   agent/agent_loop.cpp
+  agent/agent_config.cpp
   agent/queued_sink.cpp
 )
 target_compile_options(robot_agent_core PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(robot_agent_core PUBLIC swarm_controller Threads::Threads)
+target_link_libraries(robot_agent_core PUBLIC swarm_controller Threads::Threads PRIVATE yaml-cpp)
+
+# The executable, once the DDS layer and swarm_common exist.
+if(TARGET swarm_dds AND TARGET swarm_common)
+  add_executable(robot_agent agent/robot_agent_main.cpp agent/dds_agent_io.cpp)
+  target_compile_options(robot_agent PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(robot_agent PRIVATE robot_agent_core robot_agent_bodies swarm_common swarm_dds CLI11::CLI11 spdlog::spdlog)
+endif()
 
 # One gtest binary for the whole folder. Other engineers append their test
 # sources to ROBOT_AGENT_TEST_SOURCES (and libraries to ROBOT_AGENT_TEST_LIBS).
@@ -47,6 +55,7 @@ set(ROBOT_AGENT_TEST_SOURCES
   controller/params_test.cpp
   controller/random_walk_test.cpp
   controller/repel_test.cpp
+  agent/agent_config_test.cpp
   agent/agent_core_test.cpp
   agent/agent_loop_test.cpp
   agent/queued_sink_test.cpp
@@ -55,14 +64,18 @@ set(ROBOT_AGENT_TEST_SOURCES
 )
 set(ROBOT_AGENT_TEST_LIBS swarm_controller robot_agent_bodies robot_agent_core)
 
+if(TARGET swarm_dds)
+  list(APPEND ROBOT_AGENT_TEST_SOURCES agent/agent_e2e_test.cpp)  # DDS domains 40-59
+  list(APPEND ROBOT_AGENT_TEST_LIBS swarm_dds)
+endif()
+
 swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS})
 if(TARGET robot_agent_test)
   target_compile_definitions(robot_agent_test PRIVATE
     ROBOT_AGENT_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/controller/testdata")
+  if(TARGET robot_agent)
+    target_compile_definitions(robot_agent_test PRIVATE ROBOT_AGENT_EXE="$<TARGET_FILE:robot_agent>")
+    add_dependencies(robot_agent_test robot_agent)
+  endif()
 endif()
 
-
-# e-puck hardware (issue 9): camera library + calibrate-camera, and the
-# `epuck-spi` body library with its own test binary (epuck_body_test).
-add_subdirectory(camera)
-include(body/epuck_spi.cmake)

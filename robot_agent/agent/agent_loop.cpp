@@ -72,10 +72,10 @@ void AgentLoop::Iterate() {
   }
 }
 
-int AgentLoop::Run(const std::atomic<bool>& stop) {
+int AgentLoop::Run(const std::function<bool()>& stop_requested) {
   t0_ns_ = clock_.NowNs();
   uint64_t k = 0;
-  while (!stop.load()) {
+  while (!stop_requested()) {
     const bool pacing = body_.paces_loop() && core_.running();
     if (!pacing) {
       const int64_t deadline = t0_ns_ + static_cast<int64_t>(k) * options_.period_ns;

@@ -13,8 +13,8 @@
 // would be driving blind).
 #pragma once
 
-#include <atomic>
 #include <cstdint>
+#include <functional>
 
 #include "idl/wire_types.h"
 #include "robot_agent/agent/agent_core.h"
@@ -48,9 +48,10 @@ class AgentLoop {
   AgentLoop(body::Body& body, AgentCore& core, Mailbox<wire::TrialCommand>& commands, Clock& clock,
             AgentLoopOptions options = {});
 
-  // Iterates until `stop` is set (signal handler). Then stops the motors and
-  // ends a running trial. Returns 0, or 1 if the agent faulted.
-  int Run(const std::atomic<bool>& stop);
+  // Iterates until `stop_requested()` (polled once per tick; a signal in the
+  // executable). Then stops the motors and ends a running trial. Returns 0,
+  // or 1 if the agent faulted.
+  int Run(const std::function<bool()>& stop_requested);
   // One iteration without waiting for its deadline (tests; Run uses it).
   void Iterate();
 

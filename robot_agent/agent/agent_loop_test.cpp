@@ -65,7 +65,7 @@ class AgentLoopTest : public ::testing::Test {
     clock_.on_sleep = [&](size_t n) {
       if (n >= iterations) stop_ = true;
     };
-    return loop_.Run(stop_);
+    return loop_.Run([this] { return stop_.load(); });
   }
   RecordingSink sink_;
   AgentCore core_{Identity(), AgentCoreOptions{}, sink_};
@@ -93,7 +93,7 @@ TEST_F(AgentLoopTest, OverrunsCountedByRun) {
   // Never sleeps (always behind), but falls behind by 2 ms per tick: after
   // ~125 ticks it is 250 ms late -> loop stall FAULT, which stops the motors.
   clock_.on_sleep = [&](size_t) { stop_ = true; };
-  const int rc = loop_.Run(stop_);
+  const int rc = loop_.Run([this] { return stop_.load(); });
   EXPECT_EQ(rc, 1);
   EXPECT_GE(loop_.overruns(), 100u);
   EXPECT_EQ(core_.state(), wire::AgentState::kFault);
@@ -117,7 +117,7 @@ TEST_F(AgentLoopTest, StopCommandStopsTheMotorsAndTheExchanges) {
     if (n == 50) mailbox_.Post(Command("t1", TrialAction::kStop, 2));
     if (n == 80) stop_ = true;
   };
-  EXPECT_EQ(loop_.Run(stop_), 0);
+  EXPECT_EQ(loop_.Run([this] { return stop_.load(); }), 0);
   EXPECT_EQ(body_.commands.size(), 50u);
   EXPECT_EQ(core_.state(), wire::AgentState::kFinished);
   EXPECT_GE(body_.stops, 2);  // STOP, then the exit
@@ -146,7 +146,7 @@ TEST_F(AgentLoopTest, IdleLoopDoesNotTouchTheBody) {
   clock_.on_sleep = [&](size_t n) {
     if (n >= 20) stop_ = true;
   };
-  EXPECT_EQ(loop_.Run(stop_), 0);
+  EXPECT_EQ(loop_.Run([this] { return stop_.load(); }), 0);
   EXPECT_TRUE(body_.commands.empty());
 }
 

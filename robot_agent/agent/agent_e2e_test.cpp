@@ -1,0 +1,219 @@
+// End to end on loopback: a ground-station-like test participant publishes
+// START; the robot_agent process (replay body, golden_script.txt) publishes
+// status, telemetry and events; they must match the controller's own trace
+// for the same script and seed; STOP halts it; SIGTERM exits cleanly. Both
+// vendor pairings (agent Cyclone / test Fast DDS and the other way round).
+// DDS domains 40-59 belong to these tests.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "robot_agent/body/replay_body.h"
+#include "robot_agent/controller/controller.h"
+#include "swarm_dds/participant.h"
+
+extern char** environ;
+
+namespace swarm::agent {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string kScript = std::string(ROBOT_AGENT_TESTDATA_DIR) + "/golden_script.txt";
+
+// Collects everything the agent publishes.
+struct Observer {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<wire::AgentStatus> status;
+  std::vector<wire::Telemetry> telemetry;
+  std::vector<wire::RobotEvent> events;
+
+  template <typename Pred>
+  bool WaitFor(Pred pred, std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, timeout, [&] { return pred(); });
+  }
+  bool LastState(wire::AgentState s) { return !status.empty() && status.back().state == s; }
+};
+
+template <typename T>
+dds::ReaderCallbacks<T> Collect(Observer& o, std::vector<T> Observer::*field) {
+  dds::ReaderCallbacks<T> cb;
+  cb.on_sample = [&o, field](const T& sample, const dds::SampleInfo&) {
+    std::lock_guard lock(o.mutex);
+    (o.*field).push_back(sample);
+    o.changed.notify_all();
+  };
+  return cb;
+}
+
+pid_t Spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+// Exit status, or -1 if it did not exit within the timeout (then it is killed).
+int WaitExit(pid_t pid, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(20ms);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  return -1;
+}
+
+struct Pairing {
+  const char* agent_vendor;
+  const char* test_vendor;
+  int domain;
+};
+
+class AgentEndToEnd : public ::testing::TestWithParam<Pairing> {};
+
+TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
+  const Pairing p = GetParam();
+  dds::ParticipantOptions opts;
+  opts.vendor = dds::ParseVendor(p.test_vendor);
+  opts.domain_id = p.domain;
+  opts.name = "agent_e2e_test";
+  auto participant = dds::Participant::Create(opts);
+  Observer o;
+  dds::Reader<wire::AgentStatus> status(*participant, Collect(o, &Observer::status));
+  dds::Reader<wire::Telemetry> telemetry(*participant, Collect(o, &Observer::telemetry));
+  dds::Reader<wire::RobotEvent> events(*participant, Collect(o, &Observer::events));
+  dds::Writer<wire::TrialCommand> trial(*participant);
+
+  const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-11", "--body", "replay", "--replay", kScript, "--dds",
+                             p.agent_vendor, "--domain", std::to_string(p.domain), "--log-level", "warn"});
+  ASSERT_GT(agent, 0);
+  struct Reaper {
+    pid_t pid;
+    ~Reaper() {
+      if (pid > 0 && kill(pid, 0) == 0) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+    }
+  } reaper{agent};
+
+  // The agent announces itself; wait until its writers are matched with ours
+  // (events are volatile: only matched readers get them).
+  ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kIdle); }, 15s)) << "no IDLE status";
+  const auto match_end = std::chrono::steady_clock::now() + 10s;
+  while ((events.MatchedWriters() < 1 || telemetry.MatchedWriters() < 1 || trial.MatchedReaders() < 1) &&
+         std::chrono::steady_clock::now() < match_end) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_GE(events.MatchedWriters(), 1);
+  EXPECT_EQ(o.status.back().dds_vendor, p.agent_vendor);
+  EXPECT_EQ(o.status.back().kind, wire::AgentKind::kReal);
+
+  wire::TrialCommand start;
+  start.trial_id = "e2e-" + std::to_string(p.domain);
+  start.action = wire::TrialAction::kStart;
+  start.seq = 1;
+  start.seed = 42;
+  start.robot_ids = {"epuck-9", "epuck-11"};
+  start.params.memory_time_s = 10.0;
+  ASSERT_TRUE(trial.Write(start));
+
+  // Run past the first obstacles of the script (tick ~510 and ~1010, 100 Hz).
+  ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kRunning); }, 10s));
+  ASSERT_TRUE(o.WaitFor([&] { return !o.telemetry.empty() && o.telemetry.back().tick >= 1100; }, 30s))
+      << "telemetry stalled";
+
+  wire::TrialCommand stop = start;
+  stop.action = wire::TrialAction::kStop;
+  stop.seq = 2;
+  ASSERT_TRUE(trial.Write(stop));
+  ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kFinished); }, 10s));
+  ASSERT_TRUE(o.WaitFor([&] { return !o.events.empty() && o.events.back().kind == wire::EventKind::kTrialStop; }, 5s));
+  // Halted: no telemetry after the stop.
+  std::this_thread::sleep_for(300ms);
+  size_t telemetry_after_stop;
+  {
+    std::lock_guard lock(o.mutex);
+    telemetry_after_stop = o.telemetry.size();
+  }
+  std::this_thread::sleep_for(500ms);
+
+  std::lock_guard lock(o.mutex);
+  EXPECT_EQ(o.telemetry.size(), telemetry_after_stop) << "telemetry after STOP";
+
+  // Reference: the same controller, seed and script, in this process.
+  body::ReplayBody body(body::LoadReplayScript(kScript));
+  body.OnTrialStart();
+  controller::Controller reference(start.params, controller::RobotSeed(42, "epuck-11"));
+  const uint64_t last_tick = o.telemetry.back().tick;
+  std::vector<controller::Event> expected;
+  std::map<uint64_t, wire::Pose2D> pose_at;
+  controller::WheelCommand cmd;
+  for (uint64_t t = 0; t < last_tick + 200; ++t) {
+    const controller::StepOutput out = reference.Step(body.Exchange(cmd));
+    if (reference.tick() <= last_tick) expected.insert(expected.end(), out.events.begin(), out.events.end());
+    pose_at[reference.tick()] = out.pose_odom;
+    cmd = out.command;
+  }
+
+  // Events: contiguous seq from 0, trial_start first, trial_stop last, the
+  // controller's events in between, identical.
+  ASSERT_GE(o.events.size(), 2u);
+  for (size_t i = 0; i < o.events.size(); ++i) {
+    ASSERT_EQ(o.events[i].seq, i) << "event lost or reordered";
+    EXPECT_EQ(o.events[i].robot_id, "epuck-11");
+    EXPECT_EQ(o.events[i].trial_id, start.trial_id);
+  }
+  EXPECT_EQ(o.events.front().kind, wire::EventKind::kTrialStart);
+  EXPECT_EQ(o.events.back().detail, "stop");
+  const size_t controller_events = o.events.size() - 2;
+  ASSERT_GE(controller_events, 8u);  // the first two obstacles: confirm, camera, store, repel each
+  ASSERT_GE(expected.size(), controller_events);
+  for (size_t i = 0; i < controller_events; ++i) {
+    const wire::RobotEvent& got = o.events[i + 1];
+    const controller::Event& want = expected[i];
+    EXPECT_EQ(got.kind, want.kind) << i;
+    EXPECT_EQ(got.pose, want.pose_odom) << i;
+    EXPECT_EQ(got.point_x_m, want.point_x_m) << i;
+    EXPECT_EQ(got.point_y_m, want.point_y_m) << i;
+    EXPECT_EQ(got.obstacle_kind, want.obstacle_kind) << i;
+    EXPECT_EQ(got.camera_class, want.camera_class) << i;
+    EXPECT_EQ(got.sensor, want.sensor) << i;
+    EXPECT_EQ(got.angle_rad, want.angle_rad) << i;
+  }
+  // Telemetry: poses equal the reference's at the same tick (best effort: most arrive).
+  EXPECT_GT(o.telemetry.size(), 150u);
+  for (const wire::Telemetry& t : o.telemetry) {
+    ASSERT_EQ(t.pose, pose_at.at(t.tick)) << "tick " << t.tick;
+    ASSERT_EQ(t.trial_id, start.trial_id);
+  }
+
+  // SIGTERM: clean exit.
+  kill(agent, SIGTERM);
+  EXPECT_EQ(WaitExit(agent, 10s), 0);
+  reaper.pid = -1;
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, AgentEndToEnd,
+                         ::testing::Values(Pairing{"cyclonedds", "fastdds", 40}, Pairing{"fastdds", "cyclonedds", 41}),
+                         [](const auto& info) {
+                           return std::string(info.param.agent_vendor) + "_agent_" + info.param.test_vendor + "_test";
+                         });
+
+}  // namespace
+}  // namespace swarm::agent

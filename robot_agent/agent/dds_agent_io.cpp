@@ -1,0 +1,40 @@
+#include "robot_agent/agent/dds_agent_io.h"
+
+#include <spdlog/spdlog.h>
+
+namespace swarm::agent {
+namespace {
+
+dds::ReaderCallbacks<wire::TrialCommand> TrialCallbacks(Mailbox<wire::TrialCommand>& mailbox) {
+  dds::ReaderCallbacks<wire::TrialCommand> callbacks;
+  callbacks.on_sample = [&mailbox](const wire::TrialCommand& c, const dds::SampleInfo&) { mailbox.Post(c); };
+  return callbacks;
+}
+
+}  // namespace
+
+DdsAgentIo::DdsAgentIo(dds::Participant& participant, Mailbox<wire::TrialCommand>& trial_commands)
+    : status_(participant),
+      telemetry_(participant),
+      events_(participant),
+      trial_(participant, TrialCallbacks(trial_commands)) {}
+
+void DdsAgentIo::PublishStatus(const wire::AgentStatus& status) {
+  if (!status_.Write(status)) {
+    ++write_failures_;
+    spdlog::warn("swarm/status write failed (state {})", static_cast<int>(status.state));
+  }
+}
+
+void DdsAgentIo::PublishTelemetry(const wire::Telemetry& telemetry) {
+  if (!telemetry_.Write(telemetry)) ++write_failures_;  // best effort: the next one supersedes it
+}
+
+void DdsAgentIo::PublishEvent(const wire::RobotEvent& event) {
+  if (!events_.Write(event)) {
+    ++write_failures_;
+    spdlog::error("swarm/events write failed: event seq {} lost", event.seq);
+  }
+}
+
+}  // namespace swarm::agent

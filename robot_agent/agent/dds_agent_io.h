@@ -1,0 +1,34 @@
+// The agent's DDS side: writers for swarm/status, swarm/telemetry and
+// swarm/events, and the one reader it has, swarm/trial, whose samples go to
+// the loop's mailbox. The agent never reads another robot's data or any
+// coordinates (DESIGN.md: it only senses itself).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "robot_agent/agent/agent_sink.h"
+#include "robot_agent/agent/mailbox.h"
+#include "swarm_dds/participant.h"
+
+namespace swarm::agent {
+
+class DdsAgentIo final : public AgentSink {
+ public:
+  DdsAgentIo(dds::Participant& participant, Mailbox<wire::TrialCommand>& trial_commands);
+
+  void PublishStatus(const wire::AgentStatus& status) override;
+  void PublishTelemetry(const wire::Telemetry& telemetry) override;
+  void PublishEvent(const wire::RobotEvent& event) override;
+
+  uint64_t write_failures() const { return write_failures_.load(); }
+
+ private:
+  dds::Writer<wire::AgentStatus> status_;
+  dds::Writer<wire::Telemetry> telemetry_;
+  dds::Writer<wire::RobotEvent> events_;
+  dds::Reader<wire::TrialCommand> trial_;
+  std::atomic<uint64_t> write_failures_{0};
+};
+
+}  // namespace swarm::agent

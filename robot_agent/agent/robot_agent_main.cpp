@@ -1,0 +1,135 @@
+// robot_agent: runs the thesis controller on one robot body over DDS.
+//
+//   robot_agent --id epuck-11 --body replay|sim|epuck-spi [--dds cyclonedds]
+//               [--domain N] [--config robot.yaml] [--replay FILE]
+//               [--body-opt key=value ...] [--telemetry-hz 20] [--log-level info]
+//
+// Subscribes to swarm/trial only; publishes swarm/status, swarm/telemetry and
+// swarm/events. SIGINT / SIGTERM stop the motors and exit cleanly (0); a
+// body or loop failure leaves the agent in FAULT until signalled (exit 1).
+// See robot_agent/README.md.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot_agent/agent/agent_config.h"
+#include "robot_agent/agent/agent_core.h"
+#include "robot_agent/agent/agent_loop.h"
+#include "robot_agent/agent/dds_agent_io.h"
+#include "robot_agent/agent/queued_sink.h"
+#include "common/dds_cli.h"
+#include "common/logging.h"
+#include "common/signals.h"
+#include "robot_agent/body/body_registry.h"
+#include "swarm_dds/participant.h"
+
+namespace {
+
+std::string HostName() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "";
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace swarm;
+  CLI::App app{"robot_agent: the thesis coverage controller on one robot, over DDS"};
+  std::string robot_id, body_name, config_file, replay_file, mocap_subject;
+  common::DdsCliOptions dds_options;
+  double telemetry_hz = 0.0;
+  std::vector<std::string> body_opts;
+  app.add_option("--id", robot_id, "robot id, e.g. epuck-11")->required();
+  app.add_option("--body", body_name, "body: " + [] {
+    std::string names;
+    for (const std::string& n : body::BuiltinBodies().Names()) names += (names.empty() ? "" : "|") + n;
+    return names;
+  }())->required();
+  common::AddDdsCliOptions(app, dds_options);
+  app.add_option("--config", config_file, "robot.yaml: `agent:` section and the body's sections");
+  app.add_option("--replay", replay_file, "replay body: the sensor script (same as --body-opt script=FILE)");
+  app.add_option("--body-opt", body_opts, "body option key=value (repeatable)");
+  app.add_option("--telemetry-hz", telemetry_hz, "telemetry rate, (0, 100] Hz (default 20, or agent.telemetry_rate_hz)");
+  app.add_option("--mocap-subject", mocap_subject, "mocap subject carrying this robot's markers");
+  CLI11_PARSE(app, argc, argv);
+  common::SetupLogging("robot_agent", dds_options.log_level);
+  const std::string& vendor_name = dds_options.dds;
+
+  agent::AgentConfig config;
+  body::BodyContext context;
+  try {
+    if (!config_file.empty()) config = agent::LoadAgentConfig(config_file);
+    if (telemetry_hz != 0.0) config.telemetry_rate_hz = telemetry_hz;
+    if (!mocap_subject.empty()) config.mocap_subject = mocap_subject;
+    agent::ValidateAgentCoreOptions({config.telemetry_rate_hz});
+    context.robot_id = robot_id;
+    context.config_file = config_file;
+    for (const std::string& kv : body_opts) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--body-opt " + kv + ": expected key=value");
+      context.options[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    if (!replay_file.empty()) context.options["script"] = replay_file;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+
+  std::unique_ptr<dds::Participant> participant;
+  try {
+    participant = dds::Participant::Create(common::MakeParticipantOptions(dds_options, "robot_agent/" + robot_id));
+  } catch (const std::exception& e) {
+    spdlog::error("DDS ({} domain {}): {}", vendor_name, dds_options.domain, e.what());
+    return 2;
+  }
+  context.participant = participant.get();
+
+  int rc = 0;
+  {
+    agent::Mailbox<wire::TrialCommand> commands;
+    agent::DdsAgentIo io(*participant, commands);
+    agent::QueuedSink sink(io);
+    agent::AgentIdentity identity;
+    identity.robot_id = robot_id;
+    identity.dds_vendor = vendor_name;
+    identity.host = HostName();
+    identity.mocap_subject = config.mocap_subject;
+
+    std::unique_ptr<body::Body> body;
+    std::string body_error;
+    try {
+      body = body::BuiltinBodies().Make(body_name, context);
+    } catch (const std::exception& e) {
+      body_error = e.what();
+    }
+    if (body) identity.kind = body->simulated() ? wire::AgentKind::kSim : wire::AgentKind::kReal;
+    agent::AgentCore core(identity, {config.telemetry_rate_hz}, sink);
+    if (!body) {
+      // Tell the ground station why this robot will not take part, then exit.
+      spdlog::error("body {}: {}", body_name, body_error);
+      core.Fault("body " + body_name + ": " + body_error, 0);
+      sink.Flush(2000);
+      return 1;
+    }
+    common::InstallStopSignals();
+    core.Announce();
+    spdlog::info("robot_agent {} body={} dds={} domain={} telemetry={} Hz", robot_id, body->name(), vendor_name,
+                 dds_options.domain, config.telemetry_rate_hz);
+    agent::MonotonicClock clock;
+    agent::AgentLoopOptions loop_options;
+    loop_options.max_late_ns = static_cast<int64_t>(config.max_late_ms * 1e6);
+    agent::AgentLoop loop(*body, core, commands, clock, loop_options);
+    rc = loop.Run([] { return common::StopRequested(); });
+    spdlog::info("robot_agent {} exiting: {} overruns, {} telemetry dropped, {} DDS write failures", robot_id,
+                 loop.overruns(), sink.telemetry_dropped(), io.write_failures());
+    if (!sink.Flush(3000)) spdlog::warn("not every sample was written before exit");
+  }
+  return rc;
+}
