@@ -78,7 +78,10 @@ int main(int argc, char** argv) {
       const size_t heap0 = HeapBytes();
       const auto t0 = std::chrono::steady_clock::now();
       const double cpu0 = ThreadCpuS();
-      auto sim = std::make_unique<swarm::sim::Simulation>(spec, spec.controller, 1 + k, "bench", nullptr, nullptr);
+      auto sim = std::make_unique<swarm::sim::Simulation>(spec, swarm::sim::SimIdentity{}, nullptr, nullptr);
+      swarm::sim::SimSpec seeded = spec;
+      seeded.seed = 1 + k;
+      sim->HandleCommand(swarm::sim::BatchCommand(seeded, swarm::wire::TrialAction::kStart));
       for (uint64_t t = 0; t < trial_ticks; ++t) sim->Tick();
       cpu_s += ThreadCpuS() - cpu0;
       wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -15,7 +15,7 @@ add_library(swarm_sim STATIC
 )
 target_compile_options(swarm_sim PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarm_sim PUBLIC swarm_controller swarm_wire)
+target_link_libraries(swarm_sim PUBLIC swarm_controller robot_agent_core swarm_wire)
 
 set(SIM_AGENTS_TEST_SOURCES
   arena_test.cpp

@@ -20,6 +20,9 @@ class CallbackSink : public Sink {
   void OnMocap(const wire::MocapPose& m) override {
     if (cb_.on_truth) cb_.on_truth(m);
   }
+  void OnStatus(const wire::AgentStatus& s) override {
+    if (cb_.on_status) cb_.on_status(s);
+  }
 
  private:
   const BatchCallbacks& cb_;
@@ -33,15 +36,19 @@ BatchResult RunBatch(const SimSpec& spec, const BatchCallbacks& callbacks) {
     }
   }
   CallbackSink sink(callbacks);
-  const bool any = callbacks.on_telemetry || callbacks.on_event || callbacks.on_truth;
-  Simulation sim(spec, spec.controller, spec.seed, spec.trial_id, any ? &sink : nullptr, nullptr);
+  const bool any = callbacks.on_telemetry || callbacks.on_event || callbacks.on_truth || callbacks.on_status;
+  SimIdentity identity;
+  identity.dds_vendor = "batch";
+  Simulation sim(spec, identity, any ? &sink : nullptr, nullptr);
+  sim.Announce();
+  sim.HandleCommand(BatchCommand(spec, wire::TrialAction::kStart));
   const uint64_t ticks = static_cast<uint64_t>(std::llround(spec.duration_s / kTickS));
   BatchResult result;
   while (sim.tick() < ticks) {
     sim.Tick();
     if (callbacks.should_stop && callbacks.should_stop(sim.tick())) break;
   }
-  sim.Finish();
+  sim.HandleCommand(BatchCommand(spec, wire::TrialAction::kStop));
   result.ticks = sim.tick();
   result.sim_time_s = static_cast<double>(result.ticks) * kTickS;
   for (size_t i = 0; i < spec.robots.size(); ++i) {

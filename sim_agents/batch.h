@@ -13,11 +13,14 @@
 namespace swarm::sim {
 
 // Every callback is optional. They receive exactly the messages DDS mode
-// would publish (MocapPose truth of every robot, Telemetry, RobotEvent).
+// would publish (MocapPose truth of every robot, Telemetry, RobotEvent,
+// AgentStatus with dds_vendor "batch"). The trial is started with
+// BatchCommand(spec, START) and stopped with BatchCommand(spec, STOP).
 struct BatchCallbacks {
   std::function<void(const wire::MocapPose&)> on_truth;
   std::function<void(const wire::Telemetry&)> on_telemetry;
   std::function<void(const wire::RobotEvent&)> on_event;
+  std::function<void(const wire::AgentStatus&)> on_status;
   // Called after every tick with the ticks done so far; true ends the run
   // early (e.g. a coverage stop condition).
   std::function<bool(uint64_t ticks_done)> should_stop;

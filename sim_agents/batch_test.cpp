@@ -69,11 +69,13 @@ TEST(Batch, EmitsWhatAgentsAndMocapEmit) {
   ASSERT_EQ(telemetry.size(), 5u);
   for (const RobotSpec& rs : spec.robots) {
     const auto& t = telemetry[rs.id];
-    ASSERT_EQ(t.size(), 600u);  // 20 Hz for 30 s
+    ASSERT_EQ(t.size(), 601u);  // the first tick, then 20 Hz for 30 s (as robot_agent)
     for (size_t k = 0; k < t.size(); ++k) {
       EXPECT_EQ(t[k].seq, k);
-      EXPECT_EQ(t[k].t_ns, static_cast<int64_t>(k + 1) * 50'000'000);
       EXPECT_EQ(t[k].trial_id, "batch");
+      if (k > 0) {
+        EXPECT_EQ(t[k].t_ns, static_cast<int64_t>(5 * k - 1) * kTickNs);  // controller ticks 5k
+      }
     }
     const auto& m = mocap[rs.id];
     ASSERT_EQ(m.size(), 3000u);  // 100 Hz, frames 0 .. 2999
@@ -88,6 +90,18 @@ TEST(Batch, EmitsWhatAgentsAndMocapEmit) {
     // The robot moved, and it believes it moved farther than it did.
     EXPECT_GT(t.back().odom_distance_m, 0.5);
   }
+}
+
+TEST(Batch, AgentsReportKindSimAndTheirStates) {
+  std::vector<wire::AgentStatus> status;
+  BatchCallbacks cb;
+  cb.on_status = [&](const wire::AgentStatus& s) { status.push_back(s); };
+  RunBatch(FiveRobots(1.0), cb);
+  ASSERT_EQ(status.size(), 15u);  // IDLE, RUNNING, FINISHED per robot
+  for (const auto& s : status) EXPECT_EQ(s.kind, wire::AgentKind::kSim);
+  EXPECT_EQ(status[0].state, wire::AgentState::kIdle);
+  EXPECT_EQ(status[5].state, wire::AgentState::kRunning);
+  EXPECT_EQ(status[14].state, wire::AgentState::kFinished);
 }
 
 TEST(Batch, ShouldStopEndsEarly) {
@@ -147,7 +161,8 @@ void CheckNoInterpenetration(uint16_t ir_threshold, bool expect_contacts) {
   spec.duration_s = 600.0;
   spec.controller.ir_threshold = ir_threshold;
   testing::PlaceGrid(spec, 20, 0.25);
-  Simulation sim(spec, spec.controller, spec.seed, "t", nullptr, nullptr);
+  Simulation sim(spec, SimIdentity{}, nullptr, nullptr);
+  sim.HandleCommand(BatchCommand(spec, wire::TrialAction::kStart));
   const World& w = sim.world();
   const double r = spec.robot_radius_m;
   double min_pair = 1e9, min_wall = 1e9;

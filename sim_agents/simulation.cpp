@@ -1,5 +1,6 @@
 #include "sim_agents/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,31 +8,54 @@ namespace swarm::sim {
 
 namespace {
 constexpr uint64_t kMocapStream = 100;
-}
 
-Simulation::Simulation(const SimSpec& spec, const wire::ControllerParams& params, uint64_t trial_seed,
-                       const std::string& trial_id, Sink* sink, RemoteBodies* remote)
-    : world_(spec),
-      trial_id_(trial_id),
+std::string Subject(const RobotSpec& r) { return r.mocap_subject.empty() ? r.id : r.mocap_subject; }
+}  // namespace
+
+// Forwards the AgentCores' samples to the Sink.
+class Simulation::AgentSinkAdapter final : public agent::AgentSink {
+ public:
+  explicit AgentSinkAdapter(Sink* sink) : sink_(sink) {}
+  void PublishStatus(const wire::AgentStatus& s) override {
+    if (sink_ != nullptr) sink_->OnStatus(s);
+  }
+  void PublishTelemetry(const wire::Telemetry& t) override {
+    if (sink_ != nullptr) sink_->OnTelemetry(t);
+  }
+  void PublishEvent(const wire::RobotEvent& e) override {
+    if (sink_ != nullptr) sink_->OnEvent(e);
+  }
+
+ private:
+  Sink* sink_;
+};
+
+Simulation::Simulation(const SimSpec& spec, const SimIdentity& identity, Sink* sink, RemoteBodies* remote)
+    : spec_(spec),
       sink_(sink),
       remote_(remote),
-      telemetry_period_ticks_(TicksPerSample(spec.telemetry_rate_hz, "telemetry_rate_hz")),
-      mocap_period_ticks_(TicksPerSample(spec.mocap.rate_hz, "mocap.rate_hz")) {
-  controller::Validate(params);
+      mocap_period_ticks_(TicksPerSample(spec.mocap.rate_hz, "mocap.rate_hz")),
+      world_(std::make_unique<World>(spec)),
+      agent_sink_(std::make_unique<AgentSinkAdapter>(sink)) {
+  agent::AgentCoreOptions options;
+  options.telemetry_rate_hz = spec.telemetry_rate_hz;
   const size_t n = spec.robots.size();
   agents_.resize(n);
-  mocap_.resize(n);
   frames_.resize(n);
   commands_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const RobotSpec& r = spec.robots[i];
-    const std::string subject = r.mocap_subject.empty() ? r.id : r.mocap_subject;
-    mocap_[i].rng = Rng(StreamSeed(spec.seed, subject, kMocapStream));
     switch (r.body) {
-      case BodyKind::kSim:
-        agents_[i].controller =
-            std::make_unique<controller::Controller>(params, controller::RobotSeed(trial_seed, r.id));
+      case BodyKind::kSim: {
+        agent::AgentIdentity id;
+        id.robot_id = r.id;
+        id.kind = wire::AgentKind::kSim;
+        id.dds_vendor = identity.dds_vendor;
+        id.host = identity.host;
+        id.mocap_subject = Subject(r);
+        agents_[i] = std::make_unique<agent::AgentCore>(id, options, *agent_sink_);
         break;
+      }
       case BodyKind::kRemote:
         remote_index_.push_back(i);
         break;
@@ -45,13 +69,59 @@ Simulation::Simulation(const SimSpec& spec, const wire::ControllerParams& params
   }
   remote_sensors_.resize(remote_index_.size());
   remote_commands_.resize(remote_index_.size());
+  ResetWorld();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::ResetWorld() {
+  if (!world_fresh_) world_ = std::make_unique<World>(spec_);
+  world_fresh_ = true;
+  mocap_.assign(spec_.robots.size(), MocapStream{});
+  for (size_t i = 0; i < spec_.robots.size(); ++i) {
+    mocap_[i].rng = Rng(StreamSeed(spec_.seed, Subject(spec_.robots[i]), kMocapStream));
+  }
+  for (auto& c : commands_) c = {};
+  for (auto& f : frames_) f = {};
+}
+
+void Simulation::Announce() {
+  for (auto& a : agents_) {
+    if (a) a->Announce();
+  }
+}
+
+const controller::Controller* Simulation::controller(size_t i) const {
+  return agents_[i] ? agents_[i]->controller() : nullptr;
+}
+
+void Simulation::HandleCommand(const wire::TrialCommand& command) {
+  bool names_ours = false;
+  for (const RobotSpec& r : spec_.robots) {
+    if (std::find(command.robot_ids.begin(), command.robot_ids.end(), r.id) != command.robot_ids.end()) {
+      names_ours = true;
+    }
+  }
+  if (!names_ours) return;
+  if (command.action == wire::TrialAction::kStart && !(running_ && command.trial_id == trial_id_)) {
+    ResetWorld();  // a new trial starts from the spec's poses
+    running_ = true;
+    trial_id_ = command.trial_id;
+    duration_s_ = command.duration_s;
+  }
+  for (auto& a : agents_) {
+    if (a) a->HandleCommand(command);
+  }
+  if ((command.action == wire::TrialAction::kStop || command.action == wire::TrialAction::kAbort) &&
+      command.trial_id == trial_id_) {
+    running_ = false;
+  }
 }
 
 wire::MocapPose Simulation::TruthPose(size_t i, uint64_t frame) const {
-  const RobotSpec& r = world_.robot(i);
-  const wire::Pose2D p = world_.pose(i);
+  const wire::Pose2D p = world_->pose(i);
   wire::MocapPose m;
-  m.subject = r.mocap_subject.empty() ? r.id : r.mocap_subject;
+  m.subject = Subject(spec_.robots[i]);
   m.frame = frame;
   m.t_ns = static_cast<int64_t>(frame * mocap_period_ticks_) * kTickNs;
   m.x_m = p.x_m;
@@ -65,15 +135,15 @@ wire::MocapPose Simulation::TruthPose(size_t i, uint64_t frame) const {
 }
 
 void Simulation::EmitMocap() {
-  if (sink_ == nullptr || world_.tick() % mocap_period_ticks_ != 0) return;
-  const MocapSpec& ms = world_.spec().mocap;
-  const uint64_t frame = world_.tick() / mocap_period_ticks_;
+  if (sink_ == nullptr || world_->tick() % mocap_period_ticks_ != 0) return;
+  const MocapSpec& ms = spec_.mocap;
+  const uint64_t frame = world_->tick() / mocap_period_ticks_;
   const double frame_s = static_cast<double>(mocap_period_ticks_) * kTickS;
-  for (size_t i = 0; i < world_.size(); ++i) {
-    if (!world_.simulated(i)) continue;
+  for (size_t i = 0; i < world_->size(); ++i) {
+    if (!world_->simulated(i)) continue;
     MocapStream& st = mocap_[i];
     wire::MocapPose m = TruthPose(i, frame);
-    // Occlusion episodes: start with rate occlusion_rate_hz, exponential length.
+    // Occlusion episodes start at occlusion_rate_hz and last an exponential time.
     if (st.occluded_ticks_left <= 0 && ms.occlusion_rate_hz > 0.0 &&
         st.rng.Bernoulli(ms.occlusion_rate_hz * frame_s)) {
       const double len_s = -ms.occlusion_mean_s * std::log(1.0 - st.rng.Uniform());
@@ -88,7 +158,7 @@ void Simulation::EmitMocap() {
     } else if (ms.noise_xy_m > 0.0 || ms.noise_yaw_rad > 0.0) {
       m.x_m += ms.noise_xy_m * st.rng.Gaussian();
       m.y_m += ms.noise_xy_m * st.rng.Gaussian();
-      const double yaw = world_.pose(i).yaw_rad + ms.noise_yaw_rad * st.rng.Gaussian();
+      const double yaw = world_->pose(i).yaw_rad + ms.noise_yaw_rad * st.rng.Gaussian();
       m.qz = std::sin(0.5 * yaw);
       m.qw = std::cos(0.5 * yaw);
     }
@@ -97,91 +167,31 @@ void Simulation::EmitMocap() {
   }
 }
 
-void Simulation::EmitEvent(size_t i, const controller::Event& e, int64_t t_ns) {
-  Agent& a = agents_[i];
-  wire::RobotEvent ev;
-  ev.robot_id = world_.robot(i).id;
-  ev.trial_id = trial_id_;
-  ev.seq = a.event_seq++;
-  ev.t_ns = t_ns;
-  ev.kind = e.kind;
-  ev.pose = e.pose_odom;
-  ev.point_x_m = e.point_x_m;
-  ev.point_y_m = e.point_y_m;
-  ev.obstacle_kind = e.obstacle_kind;
-  ev.camera_class = e.camera_class;
-  ev.sensor = e.sensor;
-  ev.angle_rad = e.angle_rad;
-  ev.memory_size = e.memory_size;
-  if (sink_ != nullptr) sink_->OnEvent(ev);
-}
-
-void Simulation::EmitMarker(size_t i, wire::EventKind kind, int64_t t_ns) {
-  controller::Event e;
-  e.kind = kind;
-  e.pose_odom = agents_[i].controller->pose_odom();
-  e.memory_size = static_cast<uint32_t>(agents_[i].controller->memory().size());
-  EmitEvent(i, e, t_ns);
-}
-
-void Simulation::EmitTelemetry(size_t i, int64_t t_ns) {
-  if (sink_ == nullptr) return;
-  Agent& a = agents_[i];
-  const controller::Controller& c = *a.controller;
-  wire::Telemetry t;
-  t.robot_id = world_.robot(i).id;
-  t.trial_id = trial_id_;
-  t.seq = a.telemetry_seq++;
-  t.t_ns = t_ns;
-  t.pose = a.last.pose_odom;
-  t.fsm_state = a.last.state;
-  t.ir = frames_[i].ir;
-  t.wheel_left_m_s = a.last.command.left_m_s;
-  t.wheel_right_m_s = a.last.command.right_m_s;
-  uint16_t robot = 0;
-  uint16_t boundary = 0;
-  for (const controller::MemoryPoint& p : c.memory()) {
-    if (p.kind == wire::ObstacleKind::kRobot) ++robot;
-    if (p.kind == wire::ObstacleKind::kBoundary) ++boundary;
-  }
-  t.memory_size = static_cast<uint16_t>(c.memory().size());
-  t.memory_robot = robot;
-  t.memory_boundary = boundary;
-  t.odom_distance_m = c.odom_distance_m();
-  t.overruns = 0;
-  t.tick = c.tick();
-  sink_->OnTelemetry(t);
-}
-
 void Simulation::Tick() {
-  const size_t n = world_.size();
-  if (!started_) {
-    started_ = true;
-    for (size_t i = 0; i < n; ++i) {
-      if (agents_[i].controller) EmitMarker(i, wire::EventKind::kTrialStart, 0);
-    }
+  if (!running_) return;
+  world_fresh_ = false;
+  World& w = *world_;
+  const uint64_t tick = w.tick();
+  const int64_t t_ns = static_cast<int64_t>(tick) * kTickNs;
+  if (duration_s_ > 0.0 && static_cast<double>(t_ns) >= duration_s_ * 1e9) {
+    // The agents end the trial themselves at duration_s; so does the world.
+    running_ = false;
+    return;
   }
   EmitMocap();
-  const uint64_t tick = world_.tick();
-  const int64_t t_end_ns = static_cast<int64_t>(tick + 1) * kTickNs;
-  const bool telemetry_due = (tick + 1) % telemetry_period_ticks_ == 0;
+  const size_t n = w.size();
   for (size_t i = 0; i < n; ++i) {
-    if (!world_.simulated(i)) continue;
-    world_.Sense(i, frames_[i]);
-    Agent& a = agents_[i];
-    if (!a.controller) continue;
-    a.last = a.controller->Step(frames_[i]);
-    commands_[i] = a.last.command;
-    for (const controller::Event& e : a.last.events) EmitEvent(i, e, t_end_ns);
-    if (telemetry_due) EmitTelemetry(i, t_end_ns);
+    if (!w.simulated(i)) continue;
+    w.Sense(i, frames_[i]);
+    if (agents_[i]) commands_[i] = agents_[i]->Tick(frames_[i], t_ns, 0);
   }
   if (!remote_index_.empty()) {
     for (size_t k = 0; k < remote_index_.size(); ++k) {
       const size_t i = remote_index_[k];
       wire::BodySensors& s = remote_sensors_[k];
-      s.robot_id = world_.robot(i).id;
+      s.robot_id = spec_.robots[i].id;
       s.tick = tick;
-      s.t_ns = static_cast<int64_t>(tick) * kTickNs;
+      s.t_ns = t_ns;
       s.ir = frames_[i].ir;
       s.camera_class = frames_[i].camera;
       s.steps_left = (*frames_[i].steps)[0];
@@ -193,23 +203,25 @@ void Simulation::Tick() {
   if (sink_ != nullptr) {
     for (size_t i : real_index_) {
       wire::VirtualProximity vp;
-      vp.robot_id = world_.robot(i).id;
-      vp.t_ns = static_cast<int64_t>(tick) * kTickNs;
-      vp.ir = world_.VirtualIr(i);
+      vp.robot_id = spec_.robots[i].id;
+      vp.t_ns = t_ns;
+      vp.ir = w.VirtualIr(i);
       sink_->OnVirtualIr(vp);
     }
   }
-  world_.Step(commands_);
+  w.Step(commands_);
 }
 
-void Simulation::Finish() {
-  if (finished_) return;
-  finished_ = true;
-  const int64_t t_ns = world_.t_ns();
-  for (size_t i = 0; i < world_.size(); ++i) {
-    if (!agents_[i].controller) continue;
-    EmitMarker(i, wire::EventKind::kTrialStop, t_ns);
-  }
+wire::TrialCommand BatchCommand(const SimSpec& spec, wire::TrialAction action) {
+  wire::TrialCommand c;
+  c.trial_id = spec.trial_id;
+  c.action = action;
+  c.seq = action == wire::TrialAction::kStart ? 1 : 2;
+  c.params = spec.controller;
+  for (const RobotSpec& r : spec.robots) c.robot_ids.push_back(r.id);
+  c.seed = spec.seed;
+  c.duration_s = 0.0;  // batch mode ends the run itself
+  return c;
 }
 
 }  // namespace swarm::sim

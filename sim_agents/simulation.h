@@ -4,17 +4,23 @@
 // (where the wire messages go) and the RemoteBodies (controllers in other
 // processes) differ.
 //
-// Per tick: every simulated robot senses (World::Sense); in-process robots
-// step their swarm::controller::Controller, remote bodies exchange frame and
-// command through RemoteBodies; the world moves all bodies (World::Step).
-// Around that it emits exactly what real agents and the mocap emit:
-// Telemetry (at telemetry_rate_hz), every RobotEvent, MocapPose of every
-// simulated body (at mocap.rate_hz, with the spec's noise, dropouts and
-// occlusions), and VirtualProximity for each real robot.
+// Each in-process robot is a swarm::agent::AgentCore, the real robot
+// agent's logic (trial commands, controller lifetime, Telemetry, RobotEvent,
+// AgentStatus) with kind SIM: nothing here re-implements what an agent
+// publishes. The world runs from a START that names any of its robots until
+// the STOP / ABORT of that trial (or its duration_s); a new START restarts
+// the world from the spec's start poses, so a trial depends only on spec,
+// seed and commands.
 //
-// Times: Telemetry/RobotEvent t_ns is the robot clock since START (tick x
-// 10 ms, the tick's end, when its pose holds); MocapPose t_ns is the sim
-// clock of the frame (frame x period).
+// Per tick: every simulated robot senses (World::Sense); in-process robots
+// step their AgentCore, remote bodies exchange frame and command through
+// RemoteBodies; the world moves all bodies (World::Step). MocapPose of every
+// simulated body is emitted at mocap.rate_hz (with the spec's noise,
+// dropouts and occlusions), VirtualProximity for each real robot per tick.
+//
+// Times: agent samples carry t_ns = tick x 10 ms since START (the tick's
+// start, as robot_agent with a pacing body); MocapPose t_ns is the sim clock
+// of the frame (frame x period), the same axis.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +29,7 @@
 #include <vector>
 
 #include "idl/wire_types.h"
+#include "robot_agent/agent/agent_core.h"
 #include "robot_agent/controller/controller.h"
 #include "sim_agents/rng.h"
 #include "sim_agents/sim_spec.h"
@@ -34,6 +41,7 @@ namespace swarm::sim {
 class Sink {
  public:
   virtual ~Sink() = default;
+  virtual void OnStatus(const wire::AgentStatus&) {}
   virtual void OnTelemetry(const wire::Telemetry&) {}
   virtual void OnEvent(const wire::RobotEvent&) {}
   virtual void OnMocap(const wire::MocapPose&) {}
@@ -50,55 +58,59 @@ class RemoteBodies {
                         std::vector<controller::WheelCommand>& commands) = 0;
 };
 
+struct SimIdentity {
+  std::string dds_vendor = "none";  // AgentStatus.dds_vendor of the sim robots
+  std::string host;                 // AgentStatus.host
+};
+
 class Simulation {
  public:
-  // `params` / `trial_seed`: the trial's controller parameters and seed (each
-  // robot's controller takes RobotSeed(trial_seed, id)). `sink` and `remote`
-  // may be null (remote must be set if the spec has kRemote robots).
-  // Throws std::invalid_argument for a bad spec or params.
-  Simulation(const SimSpec& spec, const wire::ControllerParams& params, uint64_t trial_seed,
-             const std::string& trial_id, Sink* sink, RemoteBodies* remote);
+  // `sink` and `remote` may be null (remote must be set if the spec has
+  // kRemote robots). Throws std::invalid_argument for a bad spec.
+  Simulation(const SimSpec& spec, const SimIdentity& identity, Sink* sink, RemoteBodies* remote);
+  ~Simulation();
 
-  // One 10 ms tick.
+  // Announces every in-process robot (AgentStatus IDLE).
+  void Announce();
+  // A swarm/trial command, as every agent gets it.
+  void HandleCommand(const wire::TrialCommand& command);
+  // True from a START naming one of the world's robots until its STOP /
+  // ABORT / duration.
+  bool running() const { return running_; }
+  // One 10 ms tick (no-op unless running()).
   void Tick();
-  // Emits EV_TRIAL_STOP for every in-process robot (and a last telemetry).
-  void Finish();
 
-  World& world() { return world_; }
-  const World& world() const { return world_; }
-  uint64_t tick() const { return world_.tick(); }
-  // In-process controller of robot i (null for remote and real robots).
-  const controller::Controller* controller(size_t i) const { return agents_[i].controller.get(); }
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  uint64_t tick() const { return world_->tick(); }
+  const std::string& trial_id() const { return trial_id_; }
+  // In-process controller of robot i (null for remote and real robots, or
+  // before START).
+  const controller::Controller* controller(size_t i) const;
+  const agent::AgentCore* agent(size_t i) const { return agents_[i].get(); }
   // The last sensor frame robot i got.
   const controller::SensorFrame& last_frame(size_t i) const { return frames_[i]; }
 
-  // The MocapPose of subject i at the current state (noise-free), as emitted.
+  // The noise-free MocapPose of robot i for mocap frame `frame`.
   wire::MocapPose TruthPose(size_t i, uint64_t frame) const;
 
  private:
-  struct Agent {
-    std::unique_ptr<controller::Controller> controller;
-    controller::StepOutput last;
-    uint32_t telemetry_seq = 0;
-    uint32_t event_seq = 0;
-  };
+  class AgentSinkAdapter;
   struct MocapStream {
-    Rng rng;
+    Rng rng = Rng(0);
     int64_t occluded_ticks_left = 0;
   };
 
-  void EmitEvent(size_t i, const controller::Event& e, int64_t t_ns);
-  void EmitMarker(size_t i, wire::EventKind kind, int64_t t_ns);
-  void EmitTelemetry(size_t i, int64_t t_ns);
+  void ResetWorld();
   void EmitMocap();
 
-  World world_;
-  std::string trial_id_;
+  SimSpec spec_;
   Sink* sink_;
   RemoteBodies* remote_;
-  uint64_t telemetry_period_ticks_;
   uint64_t mocap_period_ticks_;
-  std::vector<Agent> agents_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<AgentSinkAdapter> agent_sink_;
+  std::vector<std::unique_ptr<agent::AgentCore>> agents_;  // null for remote / real robots
   std::vector<MocapStream> mocap_;
   std::vector<controller::SensorFrame> frames_;
   std::vector<controller::WheelCommand> commands_;
@@ -106,8 +118,14 @@ class Simulation {
   std::vector<size_t> real_index_;
   std::vector<wire::BodySensors> remote_sensors_;
   std::vector<controller::WheelCommand> remote_commands_;
-  bool started_ = false;
-  bool finished_ = false;
+  bool running_ = false;
+  std::string trial_id_;
+  double duration_s_ = 0.0;
+  bool world_fresh_ = true;  // no tick since the last reset
 };
+
+// The START (seq 1) and STOP (seq 2) commands batch mode sends: the spec's
+// controller parameters, seed, trial id and every robot id.
+wire::TrialCommand BatchCommand(const SimSpec& spec, wire::TrialAction action);
 
 }  // namespace swarm::sim
