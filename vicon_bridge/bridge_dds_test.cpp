@@ -178,10 +178,12 @@ TEST(ViconBridgeDds, ExecutableReplaysCsvToOtherVendor) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   std::filesystem::remove(path);
-  ASSERT_TRUE(got);
+  ASSERT_TRUE(got) << "received " << collector.samples().size();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
   const auto samples = collector.samples();
+  ASSERT_EQ(samples.size(), 3u);
   EXPECT_EQ(samples[0].subject, "epuck-11");
+  EXPECT_EQ(samples[0].frame, 10u);
   EXPECT_EQ(samples[0].t_ns, 50'000'000);  // frame 10 at 200 Hz
   EXPECT_DOUBLE_EQ(samples[0].y_m, 0.2);
   EXPECT_TRUE(samples[1].occluded);

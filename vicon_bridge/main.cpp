@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
          waited_s += 0.01) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    // The writer matching a reader does not mean the reader has matched the
+    // writer yet (discovery is per side); until it has, it drops our samples.
+    if (wait_for_reader_s > 0 && writer.MatchedReaders() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(500));
     uint64_t write_failures = 0;
     auto sink = [&](const wire::MocapPose& pose) {
       if (!writer.Write(pose)) ++write_failures;
