@@ -14,8 +14,10 @@ double WrapAngle(double angle_rad) {
 }
 
 void PoseTrack::Sort() {
-  std::stable_sort(poses_.begin(), poses_.end(),
-                   [](const TimedPose& a, const TimedPose& b) { return a.t_ns < b.t_ns; });
+  auto by_time = [](const TimedPose& a, const TimedPose& b) { return a.t_ns < b.t_ns; };
+  if (!std::is_sorted(poses_.begin(), poses_.end(), by_time)) {
+    std::stable_sort(poses_.begin(), poses_.end(), by_time);
+  }
   poses_.erase(std::unique(poses_.begin(), poses_.end(),
                            [](const TimedPose& a, const TimedPose& b) { return a.t_ns == b.t_ns; }),
                poses_.end());

@@ -26,6 +26,7 @@ class PoseTrack {
  public:
   // Samples may be added in any order; call Sort() before the queries.
   void Add(const TimedPose& pose) { poses_.push_back(pose); }
+  void Reserve(size_t n) { poses_.reserve(n); }
   // Sorts by time and drops exact-duplicate timestamps (keeps the first).
   void Sort();
 

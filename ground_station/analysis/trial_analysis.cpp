@@ -55,43 +55,73 @@ TrialAnalysis AnalyzeTrial(const TrialData& data, const AnalysisOptions& options
     out.robots.push_back(std::move(r));
   }
 
-  // Truth: onto the trial axis, sorted, fed to coverage in time order.
+  // Truth: onto the trial axis, sorted, fed to coverage in time order. Log
+  // rows come grouped or interleaved by source; the last lookup is cached.
   struct TruthRef {
     int64_t tau_ns;
     uint32_t index;
+    int32_t robot;
   };
   std::vector<TruthRef> order;
   order.reserve(data.truth.size());
   int64_t last_ns = 0;
+  const std::string* cached_subject = nullptr;
+  int32_t cached_robot = -1;
+  std::vector<size_t> truth_count(out.robots.size(), 0), odom_count(out.robots.size(), 0);
+  // Every clock maps t_ns -> t_ns + offset (clock.h): one offset per robot and source.
+  std::vector<int64_t> truth_offset_ns, odom_offset_ns;
+  for (const RobotResult& r : out.robots) {
+    truth_offset_ns.push_back(out.clock.TruthToTrial(r.agent.Subject(), 0));
+    odom_offset_ns.push_back(out.clock.RobotToTrial(r.agent.robot_id, 0));
+  }
   for (size_t i = 0; i < data.truth.size(); ++i) {
     const TruthSample& s = data.truth[i];
-    const int64_t tau = out.clock.TruthToTrial(s.subject, s.t_ns);
-    last_ns = std::max(last_ns, tau);
-    auto it = subject_robot.find(s.subject);
-    if (it == subject_robot.end()) {
+    if (!cached_subject || s.subject != *cached_subject) {
+      auto it = subject_robot.find(s.subject);
+      cached_subject = &s.subject;
+      cached_robot = it == subject_robot.end() ? -1 : static_cast<int32_t>(it->second);
+    }
+    if (cached_robot < 0) {
       // Not a robot of this trial (a calibration object, a robot not taking part).
       if (std::find(out.ignored_subjects.begin(), out.ignored_subjects.end(), s.subject) == out.ignored_subjects.end()) {
         out.ignored_subjects.push_back(s.subject);
       }
       continue;
     }
+    RobotResult& r = out.robots[static_cast<size_t>(cached_robot)];
     if (s.occluded) {
-      ++out.robots[it->second].truth_occluded;
+      ++r.truth_occluded;
       continue;
     }
-    order.push_back({tau, static_cast<uint32_t>(i)});
-    out.robots[it->second].truth.Add({tau, s.x_m, s.y_m, s.yaw_rad});
+    const int64_t tau = s.t_ns + truth_offset_ns[static_cast<size_t>(cached_robot)];
+    last_ns = std::max(last_ns, tau);
+    order.push_back({tau, static_cast<uint32_t>(i), cached_robot});
+    ++truth_count[static_cast<size_t>(cached_robot)];
   }
-  std::stable_sort(order.begin(), order.end(), [](const TruthRef& a, const TruthRef& b) { return a.tau_ns < b.tau_ns; });
+  std::sort(order.begin(), order.end(), [](const TruthRef& a, const TruthRef& b) {
+    return a.tau_ns != b.tau_ns ? a.tau_ns < b.tau_ns : a.index < b.index;
+  });
+  for (size_t k = 0; k < out.robots.size(); ++k) out.robots[k].truth.Reserve(truth_count[k]);
   for (const TruthRef& ref : order) {
     const TruthSample& s = data.truth[ref.index];
-    out.coverage->Add(s.subject, ref.tau_ns, s.x_m, s.y_m);
+    RobotResult& r = out.robots[static_cast<size_t>(ref.robot)];
+    r.truth.Add({ref.tau_ns, s.x_m, s.y_m, s.yaw_rad});
+    out.coverage->Add(r.agent.Subject(), ref.tau_ns, s.x_m, s.y_m);
   }
 
+  for (const OdomSample& s : data.odom) ++odom_count[robot_index[s.robot_id]];
+  for (size_t k = 0; k < out.robots.size(); ++k) out.robots[k].odom.Reserve(odom_count[k]);
+  const std::string* cached_id = nullptr;
+  size_t cached_index = 0;
   for (const OdomSample& s : data.odom) {
-    const int64_t tau = out.clock.RobotToTrial(s.robot_id, s.t_ns);
+    if (!cached_id || s.robot_id != *cached_id) {
+      cached_id = &s.robot_id;
+      cached_index = robot_index[s.robot_id];
+    }
+    RobotResult& r = out.robots[cached_index];
+    const int64_t tau = s.t_ns + odom_offset_ns[cached_index];
     last_ns = std::max(last_ns, tau);
-    out.robots[robot_index[s.robot_id]].odom.Add({tau, s.x_m, s.y_m, s.yaw_rad});
+    r.odom.Add({tau, s.x_m, s.y_m, s.yaw_rad});
   }
   std::map<std::string, std::vector<EventSample>> events;
   for (const EventSample& e : data.events) {

@@ -1,0 +1,70 @@
+// The trial report: from a TrialAnalysis (ground_station/analysis) and a
+// description of the trial, writes into one directory (runs/<trial>/):
+//   summary.json      DESIGN.md's keys (t95_s, coverage_final, arena, robots{...}) and more
+//   coverage.csv      C(t) series                      t_s, coverage
+//   alignment.csv     per robot alignment results
+//   events.csv        per robot event counts, misrecognition, escapes
+//   collisions.csv    every classified collision judged against truth
+//   escapes.csv       every escape episode
+//   clocks.csv        every source's clock offset and rate
+//   trajectories.csv  every associated sample: truth and aligned dead reckoning
+//   coverage.png, coverage_map.png, robot_<id>.png, errors.png
+//   report.html       ties them together with relative links
+// The log (log.db) is the recorder's; the report only links to it.
+// ground_station/analysis/README.md documents every file and column.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ground_station/analysis/trial_analysis.h"
+
+namespace swarm::report {
+
+// What the report says about the trial besides the analysis.
+struct TrialInfo {
+  std::string trial_id;
+  std::string spec_path;         // as given, may be empty
+  std::string dds_vendor;        // ground station's vendor
+  uint64_t seed = 0;
+  std::optional<double> sim_speed;  // sim speed factor, nullopt = no sim
+  std::string stop_reason;       // 'duration' | 'coverage' | 'interrupted' | ...
+  std::string log_file = "log.db";  // link target, relative to the report directory
+  // Controller parameters, name -> value text (trial_params table), shown as given.
+  std::vector<std::pair<std::string, std::string>> params;
+};
+
+struct ReportOptions {
+  bool figures = true;           // PNGs (the slow part); false: JSON/CSV/HTML only
+  bool trajectories_csv = true;  // the per-sample trajectories.csv
+  int figure_width_px = 1000;
+  // Throws std::invalid_argument naming the field.
+  void Validate() const;
+};
+
+// Files written, relative to the report directory, in writing order.
+struct ReportFiles {
+  std::filesystem::path dir;
+  std::vector<std::string> files;
+};
+
+// Writes the report into `dir` (created if missing). Throws
+// std::runtime_error naming the file when one cannot be written.
+ReportFiles WriteReport(const analysis::TrialAnalysis& analysis, const TrialInfo& trial,
+                        const std::filesystem::path& dir, const ReportOptions& options = {});
+
+// summary.json's text.
+std::string SummaryJson(const analysis::TrialAnalysis& analysis, const TrialInfo& trial);
+
+// The end-of-run table `swarm-gs run` prints: trial line, then one row per robot.
+void PrintSummaryTable(std::ostream& out, const analysis::TrialAnalysis& analysis, const TrialInfo& trial);
+
+// A robot id made safe for a file name ([A-Za-z0-9_.-], others become '_').
+std::string FileSafe(const std::string& id);
+
+}  // namespace swarm::report

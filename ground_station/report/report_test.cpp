@@ -1,0 +1,251 @@
+#include "ground_station/report/report.h"
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "ground_station/analysis/synthetic_trial.h"
+
+namespace swarm::report {
+namespace {
+
+// A strict little JSON reader for the test: flattens a document into
+// "a.b.c" -> scalar text (strings unquoted, null as "null"). Throws on a
+// syntax error, so it also checks that summary.json is valid JSON.
+class FlatJson {
+ public:
+  explicit FlatJson(const std::string& text) : s_(text) {
+    Value("");
+    Space();
+    if (i_ != s_.size()) throw std::runtime_error("trailing text at " + std::to_string(i_));
+  }
+  std::map<std::string, std::string> values;
+
+ private:
+  void Space() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  void Expect(char c) {
+    Space();
+    if (i_ >= s_.size() || s_[i_] != c) throw std::runtime_error(std::string("expected ") + c + " at " + std::to_string(i_));
+    ++i_;
+  }
+  std::string Str() {
+    Expect('"');
+    std::string out;
+    while (i_ < s_.size() && s_[i_] != '"') {
+      if (s_[i_] == '\\') ++i_;
+      if (static_cast<unsigned char>(s_[i_]) < 0x20) throw std::runtime_error("control char in string");
+      out += s_[i_++];
+    }
+    Expect('"');
+    return out;
+  }
+  void Value(const std::string& path) {
+    Space();
+    if (i_ >= s_.size()) throw std::runtime_error("unexpected end");
+    const char c = s_[i_];
+    if (c == '{') {
+      ++i_;
+      Space();
+      values[path] = "{}";
+      if (s_[i_] == '}') {
+        ++i_;
+        return;
+      }
+      for (;;) {
+        const std::string k = Str();
+        Expect(':');
+        Value(path.empty() ? k : path + "." + k);
+        Space();
+        if (s_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        Expect('}');
+        return;
+      }
+    }
+    if (c == '[') {
+      ++i_;
+      Space();
+      values[path] = "[]";
+      int n = 0;
+      if (s_[i_] == ']') {
+        ++i_;
+        return;
+      }
+      for (;; ++n) {
+        Value(path + "." + std::to_string(n));
+        Space();
+        if (s_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        Expect(']');
+        return;
+      }
+    }
+    if (c == '"') {
+      values[path] = Str();
+      return;
+    }
+    const size_t start = i_;
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '-' || s_[i_] == '+' ||
+                              s_[i_] == '.')) {
+      ++i_;
+    }
+    const std::string tok = s_.substr(start, i_ - start);
+    if (tok != "null" && tok != "true" && tok != "false") {
+      size_t used = 0;
+      std::stod(tok, &used);
+      if (used != tok.size()) throw std::runtime_error("bad number " + tok);
+    }
+    values[path] = tok;
+  }
+  const std::string& s_;
+  size_t i_ = 0;
+};
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("swarm_report_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    analysis::SyntheticTrialOptions o;
+    o.robots = 3;
+    o.duration_s = 120;
+    o.odom_scale_x = 1.5;
+    o.odom_scale_y = 1.5;
+    o.misclassify_fraction = 0.2;
+    data_ = analysis::MakeSyntheticTrial(o);
+    trial_.trial_id = "test-trial";
+    trial_.seed = 42;
+    trial_.sim_speed = 20.0;
+    trial_.params = {{"impact_range_m", "0.15"}, {"memory_time_s", "120"}};
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path dir_;
+  analysis::TrialData data_;
+  TrialInfo trial_;
+};
+
+TEST_F(ReportTest, SummaryJsonHasDesignKeys) {
+  const auto a = analysis::AnalyzeTrial(data_, analysis::AnalysisOptions{});
+  const FlatJson j(SummaryJson(a, trial_));
+  for (const char* key : {"t95_s", "coverage_final", "arena.x_min_m", "arena.y_min_m", "arena.x_max_m", "arena.y_max_m",
+                          "robots.epuck1.scale", "robots.epuck1.extent_ratio_x", "robots.epuck1.extent_ratio_y",
+                          "robots.epuck1.ate_rmse_m", "robots.epuck3.scale"}) {
+    EXPECT_TRUE(j.values.count(key)) << key;
+  }
+  EXPECT_EQ(j.values.at("t95_s"), "null");  // 2 minutes, 3 robots: not reached
+  EXPECT_NEAR(std::stod(j.values.at("robots.epuck2.scale")), 1.5, 1e-3);
+  EXPECT_DOUBLE_EQ(std::stod(j.values.at("arena.x_max_m")), 1.5);
+  EXPECT_DOUBLE_EQ(std::stod(j.values.at("coverage_final")), a.coverage_final);
+  EXPECT_EQ(j.values.at("robots.epuck1.status"), "ok");
+  EXPECT_EQ(j.values.at("trial.params.impact_range_m"), "0.15");
+}
+
+TEST_F(ReportTest, NotEnoughMotionIsNullNotNaN) {
+  // A robot that never moves: its odometry and truth stand still.
+  analysis::TrialData data = data_;
+  for (auto& s : data.truth) {
+    if (s.subject == "subj_epuck1") s.x_m = 0.5, s.y_m = 0.5;
+  }
+  for (auto& s : data.odom) {
+    if (s.robot_id == "epuck1") s.x_m = 0.0, s.y_m = 0.0;
+  }
+  const auto a = analysis::AnalyzeTrial(data, analysis::AnalysisOptions{});
+  const std::string text = SummaryJson(a, trial_);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+  const FlatJson j(text);
+  EXPECT_EQ(j.values.at("robots.epuck1.scale"), "null");
+  EXPECT_EQ(j.values.at("robots.epuck1.ate_rmse_m"), "null");
+  EXPECT_EQ(j.values.at("robots.epuck1.status"), "not_enough_motion");
+  EXPECT_NE(j.values.at("robots.epuck2.scale"), "null");
+}
+
+TEST_F(ReportTest, T95IsANumberWhenReached) {
+  analysis::SyntheticTrialOptions o;
+  o.robots = 5;
+  o.duration_s = 900;
+  const auto a = analysis::AnalyzeTrial(analysis::MakeSyntheticTrial(o), analysis::AnalysisOptions{});
+  ASSERT_TRUE(a.t95_s.has_value());
+  const FlatJson j(SummaryJson(a, trial_));
+  EXPECT_DOUBLE_EQ(std::stod(j.values.at("t95_s")), *a.t95_s);
+}
+
+TEST_F(ReportTest, WritesEveryFileAndReadablePngs) {
+  const auto a = analysis::AnalyzeTrial(data_, analysis::AnalysisOptions{});
+  const ReportFiles files = WriteReport(a, trial_, dir_);
+  for (const char* name : {"summary.json", "coverage.csv", "alignment.csv", "events.csv", "collisions.csv",
+                           "escapes.csv", "clocks.csv", "trajectories.csv", "coverage.png", "coverage_map.png",
+                           "errors.png", "robot_epuck1.png", "robot_epuck3.png", "report.html"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_ / name)) << name;
+  }
+  EXPECT_EQ(files.files.size(), 15u);
+  const cv::Mat map = cv::imread((dir_ / "coverage_map.png").string());
+  ASSERT_FALSE(map.empty());
+  EXPECT_EQ(map.cols, 1000);
+  // CSV tables: header + one row per robot / per series point.
+  const std::string alignment = Slurp(dir_ / "alignment.csv");
+  EXPECT_EQ(std::count(alignment.begin(), alignment.end(), '\n'), 4);
+  EXPECT_EQ(alignment.rfind("robot_id,status,pairs,scale,extent_ratio_x,extent_ratio_y,ate_rmse_m", 0), 0u);
+  const std::string coverage = Slurp(dir_ / "coverage.csv");
+  EXPECT_EQ(static_cast<size_t>(std::count(coverage.begin(), coverage.end(), '\n')), a.coverage->series().size() + 1);
+  // The HTML links its pieces relatively.
+  const std::string html = Slurp(dir_ / "report.html");
+  for (const char* link : {"src=\"coverage.png\"", "src=\"coverage_map.png\"", "src=\"robot_epuck2.png\"",
+                           "href=\"summary.json\"", "href=\"alignment.csv\"", "href=\"log.db\""}) {
+    EXPECT_NE(html.find(link), std::string::npos) << link;
+  }
+  EXPECT_EQ(html.find(dir_.string()), std::string::npos);  // no absolute paths
+}
+
+TEST_F(ReportTest, UnwritableDirectoryNamesThePath) {
+  const auto a = analysis::AnalyzeTrial(data_, analysis::AnalysisOptions{});
+  std::filesystem::create_directories(dir_);
+  std::ofstream(dir_ / "file") << "x";
+  try {
+    WriteReport(a, trial_, dir_ / "file" / "sub");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("file/sub"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ReportTest, SummaryTableHasOneRowPerRobot) {
+  const auto a = analysis::AnalyzeTrial(data_, analysis::AnalysisOptions{});
+  std::ostringstream out;
+  PrintSummaryTable(out, a, trial_);
+  const std::string s = out.str();
+  EXPECT_EQ(std::count(s.begin(), s.end(), '\n'), 2 + 3);
+  EXPECT_NE(s.find("test-trial"), std::string::npos);
+  EXPECT_NE(s.find("epuck3"), std::string::npos);
+  EXPECT_NE(s.find("1.500"), std::string::npos);
+  EXPECT_NE(s.find("not reached"), std::string::npos);
+}
+
+TEST(FileSafeTest, ReplacesUnsafeCharacters) {
+  EXPECT_EQ(FileSafe("epuck/1 a"), "epuck_1_a");
+  EXPECT_EQ(FileSafe("..x"), "_.x");
+  EXPECT_EQ(FileSafe(""), "_");
+}
+
+}  // namespace
+}  // namespace swarm::report
