@@ -18,7 +18,3 @@ swarm_add_test(report_test
   LABELS ground_station
 )
 
-# The benchmark binary (run by bench/recorder.sh): prints report_s=X.
-add_executable(analysis_bench analysis_bench.cpp)
-target_compile_options(analysis_bench PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(analysis_bench PRIVATE swarm_report)
