@@ -22,6 +22,7 @@
 #include "swarm_dds/participant.h"
 #include "vicon_bridge/bridge.h"
 #include "vicon_bridge/csv_recording.h"
+#include "vicon_bridge/rotation.h"
 
 namespace {
 
@@ -112,8 +113,15 @@ int main(int argc, char** argv) {
     // writer yet (discovery is per side); until it has, it drops our samples.
     if (wait_for_reader_s > 0 && writer.MatchedReaders() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(500));
     uint64_t write_failures = 0;
+    const bool log_samples = spdlog::should_log(spdlog::level::debug);
     auto sink = [&](const wire::MocapPose& pose) {
       if (!writer.Write(pose)) ++write_failures;
+      if (log_samples) {
+        const double yaw_deg =
+            vicon::YawFromQuaternion({pose.qx, pose.qy, pose.qz, pose.qw}) * 180.0 / 3.141592653589793;
+        spdlog::debug("pose subject={} frame={} t_ns={} x_m={:.4f} y_m={:.4f} z_m={:.4f} yaw_deg={:.2f} occluded={}",
+                      pose.subject, pose.frame, pose.t_ns, pose.x_m, pose.y_m, pose.z_m, yaw_deg, pose.occluded);
+      }
     };
 
     if (source == "udp") {
