@@ -1,5 +1,6 @@
 #include "vicon_bridge/csv_recording.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -79,42 +80,53 @@ struct SubjectColumns {
 }  // namespace
 
 CsvRecording ParseViconCsv(const std::string& text, const std::string& path) {
-  std::vector<Line> lines;
+  // Lines are views into `text`, split into cells only when looked at, so a
+  // long recording costs its text plus the frames, not a string per cell.
+  std::vector<std::string_view> raw_lines;
   {
-    std::istringstream in(text);
-    std::string raw;
-    int number = 0;
-    while (std::getline(in, raw)) {
-      ++number;
-      if (number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // UTF-8 BOM
-      lines.push_back(Line{number, SplitCells(raw)});
+    std::string_view rest(text);
+    if (rest.substr(0, 3) == "\xEF\xBB\xBF") rest.remove_prefix(3);  // UTF-8 BOM
+    while (!rest.empty()) {
+      const size_t newline = rest.find('\n');
+      raw_lines.push_back(rest.substr(0, newline));
+      if (newline == std::string_view::npos) break;
+      rest.remove_prefix(newline + 1);
     }
   }
-  if (lines.empty()) Fail(path, 1, "empty file");
+  if (raw_lines.empty()) Fail(path, 1, "empty file");
+  auto line_at = [&](size_t i) { return Line{static_cast<int>(i + 1), SplitCells(raw_lines[i])}; };
+  // A section header: a word in the first cell, nothing else on the line.
+  auto is_section_header = [](const Line& line, std::string_view word) {
+    return !line.cells.empty() && line.cells[0] == word &&
+           std::all_of(line.cells.begin() + 1, line.cells.end(), [](const std::string& c) { return c.empty(); });
+  };
 
   // Find the section header: "Objects", else "Segments", else "Trajectories".
-  size_t header = lines.size();
+  const size_t n_lines = raw_lines.size();
+  size_t header = n_lines;
   std::string section;
   for (std::string_view wanted : {"Objects", "Segments", "Trajectories"}) {
-    for (size_t i = 0; i < lines.size(); ++i) {
-      if (Cell(lines[i], 0) == wanted && IsBlank(Line{0, {lines[i].cells.begin() + 1, lines[i].cells.end()}})) {
+    for (size_t i = 0; i < n_lines; ++i) {
+      // Cheap pre-check before splitting the line.
+      if (raw_lines[i].substr(0, wanted.size()) != wanted) continue;
+      if (is_section_header(line_at(i), wanted)) {
         header = i;
         section = std::string(wanted);
         break;
       }
     }
-    if (header < lines.size()) break;
+    if (header < n_lines) break;
   }
-  if (header == lines.size()) {
+  if (header == n_lines) {
     Fail(path, 1, "no 'Objects', 'Segments' or 'Trajectories' section header (is this a Vicon CSV export?)");
   }
-  if (header + 4 >= lines.size()) {
-    Fail(path, lines.back().number, "section '" + section + "' ends before its rate, names, labels and units rows");
+  if (header + 4 >= n_lines) {
+    Fail(path, static_cast<int>(n_lines), "section '" + section + "' ends before its rate, names, labels and units rows");
   }
-  const Line& rate_line = lines[header + 1];
-  const Line& names_line = lines[header + 2];
-  const Line& labels_line = lines[header + 3];
-  const Line& units_line = lines[header + 4];
+  const Line rate_line = line_at(header + 1);
+  const Line names_line = line_at(header + 2);
+  const Line labels_line = line_at(header + 3);
+  const Line units_line = line_at(header + 4);
 
   CsvRecording rec;
   rec.path = path;
@@ -195,13 +207,13 @@ CsvRecording ParseViconCsv(const std::string& text, const std::string& path) {
 
   // Data rows until a blank line, the next section or the end.
   uint64_t previous_frame = 0;
-  for (size_t i = header + 5; i < lines.size(); ++i) {
-    const Line& line = lines[i];
+  for (size_t i = header + 5; i < n_lines; ++i) {
+    const Line line = line_at(i);
     if (IsBlank(line)) break;
     const std::string& frame_cell = Cell(line, static_cast<size_t>(frame_column));
     double frame_value = 0;
     if (!ParseDouble(frame_cell, frame_value)) {
-      if (line.cells.size() >= 1 && !line.cells[0].empty() && IsBlank(Line{0, {line.cells.begin() + 1, line.cells.end()}})) {
+      if (!line.cells.empty() && !line.cells[0].empty() && is_section_header(line, line.cells[0])) {
         break;  // next section header
       }
       Fail(path, line.number, "column " + std::to_string(frame_column + 1) + " (Frame): not a frame number '" +
