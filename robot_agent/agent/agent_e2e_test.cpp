@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -86,6 +87,9 @@ struct Pairing {
   const char* test_vendor;
   int domain;
 };
+
+// Stable ctest names (gtest would print the bytes of the pointers).
+void PrintTo(const Pairing& p, std::ostream* os) { *os << p.agent_vendor << "/" << p.test_vendor << "/" << p.domain; }
 
 class AgentEndToEnd : public ::testing::TestWithParam<Pairing> {};
 
@@ -207,6 +211,68 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
   kill(agent, SIGTERM);
   EXPECT_EQ(WaitExit(agent, 10s), 0);
   reaper.pid = -1;
+}
+
+// SIGINT during a trial: motors stopped, trial_stop "signal", FINISHED, exit 0.
+TEST(AgentProcess, SigintMidTrialStopsCleanly) {
+  dds::ParticipantOptions opts;
+  opts.vendor = dds::Vendor::kCycloneDds;
+  opts.domain_id = 42;
+  auto participant = dds::Participant::Create(opts);
+  Observer o;
+  dds::Reader<wire::AgentStatus> status(*participant, Collect(o, &Observer::status));
+  dds::Reader<wire::RobotEvent> events(*participant, Collect(o, &Observer::events));
+  dds::Writer<wire::TrialCommand> trial(*participant);
+  const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-3", "--body", "replay", "--body-opt", "script=" + kScript,
+                             "--dds", "fastdds", "--domain", "42", "--telemetry-hz", "10", "--log-level", "warn"});
+  ASSERT_GT(agent, 0);
+  ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kIdle); }, 15s));
+  const auto match_end = std::chrono::steady_clock::now() + 10s;
+  while ((events.MatchedWriters() < 1 || trial.MatchedReaders() < 1) && std::chrono::steady_clock::now() < match_end) {
+    std::this_thread::sleep_for(20ms);
+  }
+  wire::TrialCommand start;
+  start.trial_id = "sigint";
+  start.action = wire::TrialAction::kStart;
+  start.seq = 1;
+  start.robot_ids = {"epuck-3"};
+  ASSERT_TRUE(trial.Write(start));
+  ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kRunning); }, 10s));
+  std::this_thread::sleep_for(500ms);
+  kill(agent, SIGINT);
+  EXPECT_EQ(WaitExit(agent, 10s), 0);
+  ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kFinished); }, 5s));
+  std::lock_guard lock(o.mutex);
+  ASSERT_FALSE(o.events.empty());
+  EXPECT_EQ(o.events.back().kind, wire::EventKind::kTrialStop);
+  EXPECT_EQ(o.events.back().detail, "signal");
+}
+
+// A body that cannot be made (missing script): FAULT status naming the
+// problem, exit 1; a bad flag: usage error, exit non-zero, no crash.
+TEST(AgentProcess, BadBodyPublishesFaultAndExits) {
+  dds::ParticipantOptions opts;
+  opts.vendor = dds::Vendor::kFastDds;
+  opts.domain_id = 43;
+  auto participant = dds::Participant::Create(opts);
+  Observer o;
+  dds::Reader<wire::AgentStatus> status(*participant, Collect(o, &Observer::status));
+  const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-4", "--body", "replay", "--replay", "/nonexistent.txt",
+                             "--dds", "cyclonedds", "--domain", "43", "--log-level", "off"});
+  ASSERT_GT(agent, 0);
+  EXPECT_EQ(WaitExit(agent, 15s), 1);
+  // Transient-local status: seen even if it arrived before matching completed.
+  EXPECT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kFault); }, 5s));
+  {
+    std::lock_guard lock(o.mutex);
+    ASSERT_FALSE(o.status.empty());
+    EXPECT_NE(o.status.back().message.find("/nonexistent.txt"), std::string::npos) << o.status.back().message;
+  }
+  const pid_t bad_flag = Spawn({ROBOT_AGENT_EXE, "--id", "x", "--body", "warp", "--dds", "cyclonedds", "--domain", "43",
+                                "--log-level", "off"});
+  EXPECT_GT(WaitExit(bad_flag, 15s), 0);
+  const pid_t bad_vendor = Spawn({ROBOT_AGENT_EXE, "--id", "x", "--body", "replay", "--dds", "opensplice"});
+  EXPECT_GT(WaitExit(bad_vendor, 15s), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, AgentEndToEnd,

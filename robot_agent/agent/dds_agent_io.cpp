@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <thread>
+
 namespace swarm::agent {
 namespace {
 
@@ -18,6 +21,15 @@ DdsAgentIo::DdsAgentIo(dds::Participant& participant, Mailbox<wire::TrialCommand
       telemetry_(participant),
       events_(participant),
       trial_(participant, TrialCallbacks(trial_commands)) {}
+
+bool DdsAgentIo::WaitForStatusReader(int timeout_ms) const {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (status_.MatchedReaders() < 1) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
 
 void DdsAgentIo::PublishStatus(const wire::AgentStatus& status) {
   if (!status_.Write(status)) {

@@ -22,6 +22,10 @@ class DdsAgentIo final : public AgentSink {
   void PublishEvent(const wire::RobotEvent& event) override;
 
   uint64_t write_failures() const { return write_failures_.load(); }
+  // Waits up to timeout_ms for at least one matched swarm/status reader
+  // (before exiting on a startup failure, so the FAULT is seen). Returns
+  // true if one matched.
+  bool WaitForStatusReader(int timeout_ms) const;
 
  private:
   dds::Writer<wire::AgentStatus> status_;

@@ -13,8 +13,10 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -116,6 +118,9 @@ int main(int argc, char** argv) {
       spdlog::error("body {}: {}", body_name, body_error);
       core.Fault("body " + body_name + ": " + body_error, 0);
       sink.Flush(2000);
+      // Linger briefly so a ground station discovering us gets the FAULT
+      // (transient-local needs the writer alive when the reader matches).
+      if (io.WaitForStatusReader(3000)) std::this_thread::sleep_for(std::chrono::milliseconds(500));
       return 1;
     }
     common::InstallStopSignals();
