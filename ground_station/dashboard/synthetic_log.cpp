@@ -1,0 +1,168 @@
+#include "ground_station/dashboard/synthetic_log.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "ground_station/log/log_writer.h"
+
+namespace swarm::dashboard {
+namespace {
+
+// Samples are written in the order the recorder would have received them.
+template <typename T>
+void SortByReceiveTime(std::vector<T>& v) {
+  std::stable_sort(v.begin(), v.end(), [](const T& a, const T& b) { return a.recv_ns < b.recv_ns; });
+}
+
+wire::FsmState StateAt(const std::vector<int64_t>& contacts_ns, int64_t t_ns, int robot) {
+  // After a contact: face the obstacle, wait for the camera, repel.
+  auto it = std::upper_bound(contacts_ns.begin(), contacts_ns.end(), t_ns);
+  if (it != contacts_ns.begin()) {
+    const int64_t since_ns = t_ns - *std::prev(it);
+    if (since_ns < 300'000'000) return wire::FsmState::kFaceObstacle;
+    if (since_ns < 500'000'000) return wire::FsmState::kCameraWait;
+    if (since_ns < 1'200'000'000) return wire::FsmState::kRepelTurn;
+  }
+  // Otherwise a 3 s walk cycle: choose and turn 0.8 s, then move.
+  const int64_t phase_ns = (t_ns + robot * 700'000'000LL) % 3'000'000'000LL;
+  if (phase_ns < 50'000'000) return wire::FsmState::kChooseAngle;
+  if (phase_ns < 800'000'000) return wire::FsmState::kTurning;
+  if (phase_ns < 850'000'000) return wire::FsmState::kChooseStep;
+  return wire::FsmState::kMoving;
+}
+
+}  // namespace
+
+SyntheticLog::SyntheticLog(const SyntheticLogOptions& options) : options_(options) {
+  data_ = analysis::MakeSyntheticTrial(options_.trial);
+  SortByReceiveTime(data_.truth);
+  SortByReceiveTime(data_.odom);
+  SortByReceiveTime(data_.events);
+  // FSM states from the contacts.
+  std::map<std::string, std::vector<int64_t>> contacts;
+  for (const auto& e : data_.events) {
+    if (e.kind == wire::EventKind::kObstacleConfirmed) contacts[e.robot_id].push_back(e.t_ns);
+  }
+  for (auto& [robot, times] : contacts) std::sort(times.begin(), times.end());
+  for (auto& s : data_.odom) {
+    const int robot = std::atoi(s.robot_id.c_str() + std::min<size_t>(5, s.robot_id.size()));
+    s.fsm_state = StateAt(contacts[s.robot_id], s.t_ns, robot);
+  }
+
+  writer_ = std::make_unique<log::LogWriter>(log::LogWriterOptions{.path = options_.path});
+  log::TrialInfo info;
+  info.trial_id = options_.trial_id;
+  info.dds_vendor = "fastdds";
+  info.sim_speed = options_.trial.speed_factor;
+  info.duration_s = options_.trial.duration_s;
+  info.stop_coverage = 0.95;
+  info.seed = options_.trial.seed;
+  info.arena.width_m = options_.trial.arena_x_m;
+  info.arena.height_m = options_.trial.arena_y_m;
+  info.arena.outer = {{0.0, 0.0}, {options_.trial.arena_x_m, 0.0},
+                      {options_.trial.arena_x_m, options_.trial.arena_y_m}, {0.0, options_.trial.arena_y_m}};
+  info.arena.x_max_m = options_.trial.arena_x_m;
+  info.arena.y_max_m = options_.trial.arena_y_m;
+  const int64_t start_ns = options_.trial.recorder_start_ns;
+  writer_->WriteTrial(info, start_ns - 1'000'000'000);
+  for (const auto& a : data_.agents) {
+    writer_->WriteSlot(a.robot_id, spec::SlotMode::kAuto, a.mocap_subject);
+    wire::AgentStatus status;
+    status.robot_id = a.robot_id;
+    status.kind = a.kind;
+    status.state = wire::AgentState::kRunning;
+    status.trial_id = options_.trial_id;
+    status.dds_vendor = a.dds_vendor;
+    status.mocap_subject = a.mocap_subject;
+    writer_->Append(status, {.recv_ns = start_ns, .src_ns = 0});
+  }
+  writer_->MarkStart(start_ns);
+  writer_->Flush();
+}
+
+SyntheticLog::~SyntheticLog() { Close(); }
+
+int64_t SyntheticLog::RecvAt(int64_t tau_ns) const {
+  return options_.trial.recorder_start_ns +
+         static_cast<int64_t>(static_cast<double>(tau_ns) / options_.trial.speed_factor);
+}
+
+void SyntheticLog::AdvanceTo(double t_s) {
+  const auto until_ns = static_cast<int64_t>(std::llround(t_s * 1e9));
+  // Trial time tau is the sample's receive time less START and the latency
+  // (at most 3x latency_ns in the synthetic trial), scaled by the speed factor.
+  const int64_t until_recv_ns = RecvAt(until_ns) + 3 * options_.trial.latency_ns;
+  for (; next_truth_ < data_.truth.size() && data_.truth[next_truth_].recv_ns <= until_recv_ns; ++next_truth_) {
+    const analysis::TruthSample& s = data_.truth[next_truth_];
+    wire::MocapPose m;
+    m.subject = s.subject;
+    m.frame = s.frame;
+    m.t_ns = s.t_ns;
+    m.x_m = s.x_m;
+    m.y_m = s.y_m;
+    m.z_m = s.z_m;
+    m.qz = std::sin(s.yaw_rad / 2);
+    m.qw = std::cos(s.yaw_rad / 2);
+    m.occluded = s.occluded;
+    writer_->Append(m, {.recv_ns = s.recv_ns, .src_ns = 0});
+    ++rows_written_;
+  }
+  for (; next_odom_ < data_.odom.size() && data_.odom[next_odom_].recv_ns <= until_recv_ns; ++next_odom_) {
+    const analysis::OdomSample& s = data_.odom[next_odom_];
+    wire::Telemetry t;
+    t.robot_id = s.robot_id;
+    t.trial_id = options_.trial_id;
+    t.seq = s.seq;
+    t.t_ns = s.t_ns;
+    t.pose = {s.x_m, s.y_m, s.yaw_rad};
+    t.fsm_state = s.fsm_state;
+    t.memory_size = static_cast<uint16_t>(std::min<int64_t>(s.t_ns / 10'000'000'000LL, 20));
+    t.odom_distance_m = s.odom_distance_m;
+    writer_->Append(t, {.recv_ns = s.recv_ns, .src_ns = 0});
+    ++rows_written_;
+  }
+  for (; next_event_ < data_.events.size() && data_.events[next_event_].recv_ns <= until_recv_ns; ++next_event_) {
+    const analysis::EventSample& s = data_.events[next_event_];
+    wire::RobotEvent e;
+    e.robot_id = s.robot_id;
+    e.trial_id = options_.trial_id;
+    e.seq = s.seq;
+    e.t_ns = s.t_ns;
+    e.kind = s.kind;
+    e.pose = {s.x_m, s.y_m, s.yaw_rad};
+    e.point_x_m = s.point_x_m;
+    e.point_y_m = s.point_y_m;
+    e.obstacle_kind = s.obstacle_kind;
+    e.camera_class = s.camera_class;
+    e.sensor = s.sensor;
+    e.detail = s.detail;
+    writer_->Append(e, {.recv_ns = s.recv_ns, .src_ns = 0});
+    ++rows_written_;
+  }
+  t_written_ns_ = std::max(t_written_ns_, until_ns);
+  writer_->Flush();
+}
+
+void SyntheticLog::AppendMarkerEvent(const std::string& marker) {
+  wire::RobotEvent e;
+  e.robot_id = data_.agents.front().robot_id;
+  e.trial_id = options_.trial_id;
+  e.seq = marker_seq_++;
+  e.t_ns = t_written_ns_;
+  e.kind = wire::EventKind::kFault;
+  e.detail = marker;
+  writer_->Append(e, {.recv_ns = RecvAt(t_written_ns_), .src_ns = 0});
+  writer_->Flush();
+}
+
+void SyntheticLog::Stop() {
+  writer_->MarkStop(RecvAt(t_written_ns_), "duration");
+  writer_->Flush();
+}
+
+void SyntheticLog::Close() {
+  if (writer_) writer_->Close();
+}
+
+}  // namespace swarm::dashboard
