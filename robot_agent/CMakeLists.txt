@@ -79,3 +79,7 @@ if(TARGET robot_agent_test)
   endif()
 endif()
 
+# e-puck hardware (issue 9): camera library + calibrate-camera, and the
+# `epuck-spi` body library with its own test binary (epuck_body_test).
+add_subdirectory(camera)
+include(body/epuck_spi.cmake)
