@@ -8,6 +8,7 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "ground_station/analysis/synthetic_trial.h"
 
@@ -122,8 +123,9 @@ std::string Slurp(const std::filesystem::path& p) {
 class ReportTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // Unique per process and test: ctest runs tests (and other build dirs' copies) in parallel.
     dir_ = std::filesystem::temp_directory_path() /
-           ("swarm_report_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ("swarm_report_test_" + std::to_string(::getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir_);
     analysis::SyntheticTrialOptions o;
