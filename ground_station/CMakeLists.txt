@@ -37,16 +37,53 @@ add_library(swarm_log
 target_compile_options(swarm_log PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_log PUBLIC swarm_spec SQLite::SQLite3 Threads::Threads PRIVATE spdlog::spdlog)
 
+# --- the recorder: every topic from DDS into the log -----------------------------
+add_library(swarm_recorder recorder/recorder.cpp)
+target_compile_options(swarm_recorder PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm_recorder PUBLIC swarm_log swarm_dds)
+
+# --- orchestration of a trial, and log -> report ------------------------------------
+add_library(swarm_orchestrator
+  orchestrator/agent_directory.cpp
+  orchestrator/live_monitor.cpp
+  orchestrator/sim_process.cpp
+  orchestrator/report_runner.cpp
+  orchestrator/trial_runner.cpp
+  cli/json_lines.cpp
+)
+target_compile_options(swarm_orchestrator PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm_orchestrator PUBLIC swarm_recorder swarm_analysis swarm_report PRIVATE spdlog::spdlog)
+
+add_executable(swarm-gs cli/swarm_gs_main.cpp)
+target_compile_options(swarm-gs PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common)
+
 # --- tests ---------------------------------------------------------------------
+# DDS tests use domains 80-99, one per test.
 swarm_add_test(ground_station_test
   SOURCES
     spec/spec_loader_test.cpp
     spec/controller_params_io_test.cpp
     log/log_writer_test.cpp
     log/log_reader_test.cpp
-  LIBS swarm_spec swarm_log
+    recorder/recorder_test.cpp
+    orchestrator/agent_directory_test.cpp
+    orchestrator/live_monitor_test.cpp
+    orchestrator/sim_process_test.cpp
+    orchestrator/trial_runner_test.cpp
+    cli/json_lines_test.cpp
+  LIBS swarm_spec swarm_log swarm_recorder swarm_orchestrator swarm_common
   LABELS ground_station
 )
 if(TARGET ground_station_test)
-  target_compile_definitions(ground_station_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
+  target_compile_definitions(ground_station_test PRIVATE
+    SWARM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
+    SWARM_GS_EXE="$<TARGET_FILE:swarm-gs>"
+    SWARM_FAKE_AGENTS_EXE="$<TARGET_FILE:gs_fake_agents>")
+  add_dependencies(ground_station_test swarm-gs gs_fake_agents)
+  # A scripted stand-in for sim_agents (real DDS, fake world) for the
+  # orchestration tests.
+  add_executable(gs_fake_agents orchestrator/fake_agents_main.cpp)
+  target_compile_options(gs_fake_agents PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(gs_fake_agents PRIVATE swarm_spec swarm_dds swarm_common)
 endif()

@@ -106,6 +106,13 @@ std::vector<AgentRow> LogReader::Agents() {
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> LogReader::TrialParams() {
+  std::vector<std::pair<std::string, std::string>> out;
+  Statement q = db_.Prepare("SELECT name,value FROM trial_params ORDER BY id");
+  while (q.Step()) out.emplace_back(q.ColumnText(0), q.ColumnText(1));
+  return out;
+}
+
 Page<analysis::TruthSample> LogReader::TruthSince(int64_t after_id, int64_t limit) {
   Page<analysis::TruthSample> page;
   page.last_id = after_id;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ground_station/analysis/samples.h"
@@ -74,6 +75,8 @@ class LogReader {
   std::optional<TrialRow> Trial();
   analysis::ArenaPolygon Arena();  // from the arena table; empty if no trial row yet
   std::vector<AgentRow> Agents();
+  // trial_params as (name, value) in IDL order.
+  std::vector<std::pair<std::string, std::string>> TrialParams();
 
   // Rows with id > after_id in id order, at most `limit`.
   Page<analysis::TruthSample> TruthSince(int64_t after_id, int64_t limit = 1 << 30);

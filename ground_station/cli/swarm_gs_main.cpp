@@ -1,0 +1,382 @@
+// swarm-gs: the ground station.
+//
+//   swarm-gs run SPEC       a whole trial: agents, sim stand-ins, record, report
+//   swarm-gs agents         the agents on the wire (id, kind, vendor, state, last seen)
+//   swarm-gs echo TOPIC     samples of one topic as JSON lines
+//   swarm-gs record         record a trial started elsewhere into a log
+//   swarm-gs report LOG     analysis and report of a finished or growing log
+//
+// Exit codes: orchestrator/trial_runner.h (ExitCode) and README.md.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "common/dds_cli.h"
+#include "common/logging.h"
+#include "common/signals.h"
+#include "ground_station/cli/json_lines.h"
+#include "ground_station/log/log_writer.h"
+#include "ground_station/log/sqlite_db.h"
+#include "ground_station/orchestrator/agent_directory.h"
+#include "ground_station/orchestrator/report_runner.h"
+#include "ground_station/orchestrator/trial_runner.h"
+#include "ground_station/recorder/recorder.h"
+#include "ground_station/spec/controller_params_io.h"
+#include "ground_station/spec/spec_loader.h"
+#include "swarm_dds/participant.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace swarm;
+using orchestrator::ExitCode;
+
+// The sim_agents executable: --sim-agents, $SWARM_SIM_AGENTS, the build tree
+// next to this binary, else PATH.
+std::string FindSimAgents(const std::string& flag) {
+  if (!flag.empty()) return flag;
+  if (const char* env = std::getenv("SWARM_SIM_AGENTS")) return env;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& candidate : {self.parent_path().parent_path() / "sim_agents" / "sim_agents",
+                                      self.parent_path() / "sim_agents"}) {
+      if (fs::exists(candidate)) return candidate.string();
+    }
+  }
+  return "sim_agents";
+}
+
+std::string UtcStamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
+  return buf;
+}
+
+// A flag given on the command line overrides the spec's dds section.
+void OverrideDds(const CLI::App& sub, const common::DdsCliOptions& dds, spec::TrialSpec* spec) {
+  if (sub.count("--dds") > 0) spec->dds.vendor = dds.dds;
+  if (sub.count("--domain") > 0) spec->dds.domain = dds.domain;
+  if (sub.count("--dds-config") > 0) spec->dds.config_file = dds.dds_config;
+}
+
+std::unique_ptr<dds::Participant> Join(const common::DdsCliOptions& dds) {
+  return dds::Participant::Create(common::MakeParticipantOptions(dds, "swarm-gs"));
+}
+
+// --- run ------------------------------------------------------------------------
+struct RunArgs {
+  common::DdsCliOptions dds;
+  std::string spec_path;
+  std::string runs_dir = "runs";
+  std::string trial_id;
+  std::string sim_agents;
+  bool no_report = false;
+  bool no_figures = false;
+  bool check = false;
+};
+
+int Run(const CLI::App& sub, RunArgs& a) {
+  spec::TrialSpec spec;
+  try {
+    spec = spec::LoadTrialSpec(a.spec_path);
+  } catch (const spec::SpecError& e) {
+    std::cerr << "swarm-gs: invalid spec: " << e.what() << "\n";
+    return orchestrator::kExitBadSpec;
+  }
+  OverrideDds(sub, a.dds, &spec);
+  if (a.check) {
+    std::cout << a.spec_path << ": ok (" << spec.robots.size() << " robots, arena " << spec.arena.x_max_m - spec.arena.x_min_m
+              << " x " << spec.arena.y_max_m - spec.arena.y_min_m << " m)\n";
+    return orchestrator::kExitOk;
+  }
+  orchestrator::RunOptions options;
+  options.spec = spec;
+  options.runs_dir = a.runs_dir;
+  options.trial_id = a.trial_id;
+  options.dds_config = a.dds.dds_config;
+  options.sim_agents_exe = FindSimAgents(a.sim_agents);
+  options.log_level = a.dds.log_level;
+  options.report = !a.no_report;
+  options.figures = !a.no_figures;
+  // The dashboard (issue 7) attaches here as a RunObserver (last argument).
+  const orchestrator::RunResult r = orchestrator::RunTrial(options, [] { return common::StopRequested(); });
+  return r.exit_code;
+}
+
+// --- agents ----------------------------------------------------------------------
+struct AgentsArgs {
+  common::DdsCliOptions dds;
+  double wait_s = 2.0;
+  bool watch = false;
+};
+
+void PrintAgents(const std::vector<orchestrator::AgentRecord>& agents) {
+  const int64_t now = recorder::RecorderNowNs();
+  std::printf("%-16s %-5s %-11s %-9s %-18s %-12s %s\n", "ID", "KIND", "VENDOR", "STATE", "TRIAL", "LAST SEEN", "HOST");
+  for (const orchestrator::AgentRecord& r : agents) {
+    const wire::AgentStatus& s = r.status;
+    char seen[32];
+    std::snprintf(seen, sizeof seen, "%.1f s ago", static_cast<double>(now - r.last_seen_ns) * 1e-9);
+    std::printf("%-16s %-5s %-11s %-9s %-18s %-12s %s%s\n", s.robot_id.c_str(), spec::AgentKindName(s.kind),
+                s.dds_vendor.c_str(), r.alive ? spec::AgentStateName(s.state) : "LOST",
+                s.trial_id.empty() ? "-" : s.trial_id.c_str(), seen, s.host.c_str(),
+                r.conflict ? ("  !! " + r.conflict_detail).c_str() : "");
+  }
+  if (agents.empty()) std::printf("(no agents)\n");
+  std::fflush(stdout);
+}
+
+int Agents(AgentsArgs& a) {
+  auto participant = Join(a.dds);
+  orchestrator::AgentDirectory directory;
+  recorder::RecorderObservers obs;
+  obs.on_status = [&](const wire::AgentStatus& s, const dds::SampleInfo& i) { directory.OnStatus(s, i.receive_ns); };
+  obs.on_agent_lost = [&](const std::string& id) { directory.OnLost(id, recorder::RecorderNowNs()); };
+  recorder::Recorder rec(*participant, nullptr, obs);
+  if (!a.watch) {
+    common::WaitForStop(std::chrono::milliseconds(static_cast<int64_t>(a.wait_s * 1000)));
+    PrintAgents(directory.Snapshot());
+    return orchestrator::kExitOk;
+  }
+  while (!common::WaitForStop(std::chrono::milliseconds(static_cast<int64_t>(a.wait_s * 1000)))) {
+    std::printf("\n");
+    PrintAgents(directory.Snapshot());
+  }
+  return orchestrator::kExitOk;
+}
+
+// --- echo ------------------------------------------------------------------------
+struct EchoArgs {
+  common::DdsCliOptions dds;
+  std::string topic;
+  int64_t count = 0;
+  double timeout_s = 0;
+};
+
+int Echo(EchoArgs& a) {
+  auto participant = Join(a.dds);
+  std::mutex out_mutex;
+  std::atomic<int64_t> printed{0};
+  auto print = [&](const std::string& line) {
+    std::lock_guard<std::mutex> lock(out_mutex);
+    if (a.count > 0 && printed.load() >= a.count) return;
+    std::fwrite(line.data(), 1, line.size(), stdout);
+    std::fputc('\n', stdout);
+    std::fflush(stdout);
+    if (++printed == a.count) common::RequestStop();
+  };
+  auto make = [&](auto tag) {
+    using T = decltype(tag);
+    dds::ReaderCallbacks<T> cb;
+    cb.on_sample = [&](const T& s, const dds::SampleInfo& i) { print(cli::ToJson(s, i.receive_ns)); };
+    return std::make_shared<dds::Reader<T>>(*participant, std::move(cb));
+  };
+  std::shared_ptr<void> reader;
+  if (a.topic == "swarm/trial") reader = make(wire::TrialCommand{});
+  if (a.topic == "swarm/status") reader = make(wire::AgentStatus{});
+  if (a.topic == "swarm/telemetry") reader = make(wire::Telemetry{});
+  if (a.topic == "swarm/events") reader = make(wire::RobotEvent{});
+  if (a.topic == "mocap/pose") reader = make(wire::MocapPose{});
+  if (a.topic == "sim/virtual_ir") reader = make(wire::VirtualProximity{});
+  if (!reader) {
+    std::cerr << "swarm-gs echo: unknown topic '" << a.topic
+              << "' (swarm/trial, swarm/status, swarm/telemetry, swarm/events, mocap/pose, sim/virtual_ir)\n";
+    return orchestrator::kExitUsage;
+  }
+  if (a.timeout_s > 0) {
+    common::WaitForStop(std::chrono::milliseconds(static_cast<int64_t>(a.timeout_s * 1000)));
+  } else {
+    while (!common::WaitForStop(std::chrono::seconds(1))) {
+    }
+  }
+  reader.reset();
+  return a.count > 0 && printed.load() < a.count ? orchestrator::kExitError : orchestrator::kExitOk;
+}
+
+// --- record ----------------------------------------------------------------------
+struct RecordArgs {
+  common::DdsCliOptions dds;
+  std::string out;
+  std::string trial_id;  // only this trial's START/STOP end the recording; empty: the first seen
+  double duration_s = 0;
+  bool until_stop = true;
+};
+
+int Record(RecordArgs& a) {
+  const std::string path = a.out.empty() ? "runs/record-" + UtcStamp() + "/log.db" : a.out;
+  if (fs::exists(path)) {
+    std::cerr << "swarm-gs record: '" << path << "' already exists (one log per trial)\n";
+    return orchestrator::kExitError;
+  }
+  log::LogWriter writer({path});
+  auto participant = Join(a.dds);
+  std::mutex m;
+  std::string trial;
+  bool trial_written = false, stopped = false;
+  recorder::RecorderObservers obs;
+  obs.on_command = [&](const wire::TrialCommand& c, const dds::SampleInfo& i) {
+    std::lock_guard<std::mutex> lock(m);
+    if (!a.trial_id.empty() && c.trial_id != a.trial_id) return;
+    if (trial.empty()) trial = c.trial_id;
+    if (c.trial_id != trial) return;
+    if (!trial_written) {
+      // What the command tells about the trial; no spec, no arena.
+      log::TrialInfo info;
+      info.trial_id = c.trial_id;
+      info.params = c.params;
+      info.seed = c.seed;
+      info.dds_vendor = a.dds.dds;
+      info.domain_id = a.dds.domain;
+      info.duration_s = c.duration_s;
+      writer.WriteTrial(info, i.receive_ns);
+      for (const std::string& id : c.robot_ids) writer.WriteSlot(id, spec::SlotMode::kAuto, id);
+      trial_written = true;
+    }
+    if (c.action == wire::TrialAction::kStart) writer.MarkStart(i.receive_ns);
+    if ((c.action == wire::TrialAction::kStop || c.action == wire::TrialAction::kAbort) && !stopped) {
+      stopped = true;
+      writer.MarkStop(i.receive_ns, "external");
+      if (a.until_stop) common::RequestStop();
+    }
+  };
+  spdlog::info("recording domain {} ({}) into {}", a.dds.domain, a.dds.dds, path);
+  {
+    recorder::Recorder rec(*participant, &writer, obs);
+    if (a.duration_s > 0) {
+      common::WaitForStop(std::chrono::milliseconds(static_cast<int64_t>(a.duration_s * 1000)));
+    } else {
+      while (!common::WaitForStop(std::chrono::seconds(1))) {
+      }
+    }
+    // Let the last samples after STOP arrive.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  const log::WriterStats s = writer.stats();
+  writer.Close();
+  std::cout << "log: " << path << " (telemetry " << s.telemetry.written << ", mocap " << s.mocap.written << ", events "
+            << s.events.written << ", malformed " << s.telemetry.malformed + s.mocap.malformed + s.events.malformed
+            << ")\n";
+  return orchestrator::kExitOk;
+}
+
+// --- report ----------------------------------------------------------------------
+struct ReportArgs {
+  std::string log_level = "info";
+  std::string log_path;
+  std::string out;
+  bool no_figures = false;
+};
+
+int Report(ReportArgs& a) {
+  try {
+    const orchestrator::ReportOutcome r = orchestrator::ReportFromLog({a.log_path, a.out, !a.no_figures});
+    report::PrintSummaryTable(std::cout, r.analysis, r.info);
+    std::cout << "report: " << (r.files.dir / "report.html").string() << "\n";
+    return orchestrator::kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-gs report: " << e.what() << "\n";
+    return orchestrator::kExitError;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-gs: the swarm harness ground station (trials, recording, reports)"};
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 ok, 1 runtime error, 2 usage, 3 invalid spec, 4 agents refused (real slot missing,\n"
+      "id claimed twice, agent FAULT), 5 sim_agents failed, 130 interrupted (trial still stopped and reported).");
+
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a whole trial from a spec: agents, sim stand-ins, record, report");
+  run_cmd->add_option("SPEC", run.spec_path, "trial spec YAML (schema: ground_station/README.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  common::AddDdsCliOptions(*run_cmd, run.dds);
+  run_cmd->add_option("--runs-dir", run.runs_dir, "where runs/<trial id>/ goes")->capture_default_str();
+  run_cmd->add_option("--trial-id", run.trial_id, "trial id (default <spec trial>-<UTC time>)");
+  run_cmd->add_option("--sim-agents", run.sim_agents, "sim_agents executable (default: build tree, $SWARM_SIM_AGENTS, PATH)");
+  run_cmd->add_flag("--no-report", run.no_report, "do not write the report at the end");
+  run_cmd->add_flag("--no-figures", run.no_figures, "report without PNG figures");
+  run_cmd->add_flag("--check", run.check, "only validate the spec and exit");
+
+  AgentsArgs agents;
+  CLI::App* agents_cmd = app.add_subcommand("agents", "List the agents on the wire: id, kind, vendor, state, last seen");
+  common::AddDdsCliOptions(*agents_cmd, agents.dds);
+  agents_cmd->add_option("--wait", agents.wait_s, "seconds to listen before printing (refresh period with --watch)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
+  agents_cmd->add_flag("--watch", agents.watch, "keep printing until Ctrl-C");
+
+  EchoArgs echo;
+  CLI::App* echo_cmd = app.add_subcommand("echo", "Print the samples of one topic as JSON lines");
+  echo_cmd->add_option("TOPIC", echo.topic, "swarm/trial, swarm/status, swarm/telemetry, swarm/events, mocap/pose, sim/virtual_ir")
+      ->required();
+  common::AddDdsCliOptions(*echo_cmd, echo.dds);
+  echo_cmd->add_option("-n,--count", echo.count, "exit after N samples (exit 1 if fewer arrive before --timeout)")
+      ->check(CLI::NonNegativeNumber);
+  echo_cmd->add_option("--timeout", echo.timeout_s, "exit after S seconds (0 = until Ctrl-C)")->check(CLI::NonNegativeNumber);
+
+  RecordArgs record;
+  CLI::App* record_cmd = app.add_subcommand("record", "Record every topic of a trial started elsewhere into a log");
+  common::AddDdsCliOptions(*record_cmd, record.dds);
+  record_cmd->add_option("-o,--out", record.out, "log file (default runs/record-<UTC time>/log.db)");
+  record_cmd->add_option("--trial", record.trial_id, "trial id to follow (default: the first seen)");
+  record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (0 = no limit)")->check(CLI::NonNegativeNumber);
+  record_cmd->add_flag("!--no-stop", record.until_stop, "keep recording after the trial's STOP (until Ctrl-C)");
+
+  ReportArgs rep;
+  CLI::App* report_cmd = app.add_subcommand("report", "Analyse a log and write its report (works on a growing log)");
+  report_cmd->add_option("LOG", rep.log_path, "trial log (log.db)")->required()->check(CLI::ExistingFile);
+  report_cmd->add_option("-o,--out", rep.out, "report directory (default: the log's directory)");
+  report_cmd->add_flag("--no-figures", rep.no_figures, "skip the PNG figures");
+  common::AddLogLevelOption(*report_cmd, rep.log_level);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : orchestrator::kExitUsage;
+  }
+  common::InstallStopSignals();
+  try {
+    if (*run_cmd) {
+      common::SetupLogging("swarm-gs", run.dds.log_level);
+      return Run(*run_cmd, run);
+    }
+    if (*agents_cmd) {
+      common::SetupLogging("swarm-gs", agents.dds.log_level);
+      return Agents(agents);
+    }
+    if (*echo_cmd) {
+      common::SetupLogging("swarm-gs", echo.dds.log_level);
+      return Echo(echo);
+    }
+    if (*record_cmd) {
+      common::SetupLogging("swarm-gs", record.dds.log_level);
+      return Record(record);
+    }
+    if (*report_cmd) {
+      common::SetupLogging("swarm-gs", rep.log_level);
+      return Report(rep);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-gs: " << e.what() << "\n";
+    return orchestrator::kExitError;
+  }
+  return orchestrator::kExitUsage;
+}

@@ -1,0 +1,114 @@
+#include "ground_station/orchestrator/agent_directory.h"
+
+#include <gtest/gtest.h>
+
+#include "ground_station/spec/spec_loader.h"
+
+namespace swarm::orchestrator {
+namespace {
+
+wire::AgentStatus Status(const std::string& id, const std::string& host, wire::AgentKind kind = wire::AgentKind::kReal) {
+  wire::AgentStatus s;
+  s.robot_id = id;
+  s.host = host;
+  s.kind = kind;
+  s.dds_vendor = "fastdds";
+  return s;
+}
+
+spec::TrialSpec Spec() {
+  return spec::ParseTrialSpec(
+      "trial: t\n"
+      "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
+      "robots:\n"
+      "  - {id: real1, mode: real}\n"
+      "  - {id: auto1, mode: auto}\n"
+      "  - {id: auto2, mode: auto}\n"
+      "  - {id: sim1, mode: sim}\n"
+      "stop: {duration_s: 10}\n");
+}
+
+TEST(AgentDirectory, TracksLastStatusAndLiveliness) {
+  AgentDirectory d;
+  d.OnStatus(Status("a", "h1"), 100);
+  wire::AgentStatus ready = Status("a", "h1");
+  ready.state = wire::AgentState::kReady;
+  d.OnStatus(ready, 200);
+  auto a = d.Find("a");
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->status.state, wire::AgentState::kReady);
+  EXPECT_EQ(a->first_seen_ns, 100);
+  EXPECT_EQ(a->last_seen_ns, 200);
+  EXPECT_TRUE(a->alive);
+  EXPECT_FALSE(a->conflict);
+  d.OnLost("a", 300);
+  EXPECT_FALSE(d.Find("a")->alive);
+  // A new agent taking a lost id over is not a conflict.
+  d.OnStatus(Status("a", "h2"), 400);
+  EXPECT_TRUE(d.Find("a")->alive);
+  EXPECT_FALSE(d.Find("a")->conflict);
+}
+
+TEST(AgentDirectory, TwoLiveAgentsWithOneIdConflict) {
+  AgentDirectory d;
+  d.OnStatus(Status("a", "h1"), 100);
+  d.OnStatus(Status("a", "h2"), 150);
+  const auto a = d.Find("a");
+  ASSERT_TRUE(a->conflict);
+  EXPECT_NE(a->conflict_detail.find("h1"), std::string::npos);
+  EXPECT_NE(a->conflict_detail.find("h2"), std::string::npos);
+}
+
+TEST(PlanSlots, FillsAutoSlotsWithAgentsOrSims) {
+  AgentDirectory d;
+  d.OnStatus(Status("real1", "e1"), 1);
+  d.OnStatus(Status("auto1", "e2"), 1);
+  const SlotPlan plan = PlanSlots(Spec(), d.Snapshot());
+  EXPECT_TRUE(plan.errors.empty());
+  EXPECT_EQ(plan.agent_ids, (std::vector<std::string>{"real1", "auto1"}));
+  EXPECT_EQ(plan.sim_ids, (std::vector<std::string>{"auto2", "sim1"}));
+  EXPECT_TRUE(plan.warnings.empty());
+  EXPECT_FALSE(AllAgentSlotsClaimed(Spec(), d.Snapshot()));
+  d.OnStatus(Status("auto2", "e3"), 1);
+  EXPECT_TRUE(AllAgentSlotsClaimed(Spec(), d.Snapshot()));
+}
+
+TEST(PlanSlots, MissingRealSlotIsAnErrorNamingIt) {
+  AgentDirectory d;
+  const SlotPlan plan = PlanSlots(Spec(), d.Snapshot());
+  ASSERT_EQ(plan.errors.size(), 1u);
+  EXPECT_NE(plan.errors[0].find("'real1' is 'real'"), std::string::npos) << plan.errors[0];
+  // A lost agent does not fill its slot.
+  d.OnStatus(Status("real1", "e1"), 1);
+  d.OnLost("real1", 2);
+  EXPECT_EQ(PlanSlots(Spec(), d.Snapshot()).errors.size(), 1u);
+}
+
+TEST(PlanSlots, DuplicateIdFaultAndClaimedSimSlotAreErrors) {
+  AgentDirectory d;
+  d.OnStatus(Status("real1", "e1"), 1);
+  d.OnStatus(Status("real1", "e9"), 2);
+  wire::AgentStatus fault = Status("auto1", "e2");
+  fault.state = wire::AgentState::kFault;
+  fault.message = "camera not found";
+  d.OnStatus(fault, 1);
+  d.OnStatus(Status("sim1", "e3"), 1);
+  const SlotPlan plan = PlanSlots(Spec(), d.Snapshot());
+  ASSERT_EQ(plan.errors.size(), 3u);
+  EXPECT_NE(plan.errors[0].find("two agents claim robot id 'real1'"), std::string::npos) << plan.errors[0];
+  EXPECT_NE(plan.errors[1].find("camera not found"), std::string::npos) << plan.errors[1];
+  EXPECT_NE(plan.errors[2].find("'sim1' is 'sim' but an agent already claims"), std::string::npos) << plan.errors[2];
+}
+
+TEST(PlanSlots, UnnamedAgentsAreWarnings) {
+  AgentDirectory d;
+  d.OnStatus(Status("real1", "e1"), 1);
+  d.OnStatus(Status("stranger", "e7"), 1);
+  const SlotPlan plan = PlanSlots(Spec(), d.Snapshot());
+  EXPECT_TRUE(plan.errors.empty());
+  ASSERT_EQ(plan.warnings.size(), 1u);
+  EXPECT_NE(plan.warnings[0].find("'stranger'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace swarm::orchestrator

@@ -1,0 +1,56 @@
+// LiveMonitor: the running trial's clock and coverage, from the samples as
+// they arrive, for the stop condition and the live coverage series. Uses the
+// analysis library's CoverageGrid, so live and report coverage agree.
+//
+// Trial time: when every robot is simulated the sim clock is the trial clock
+// (telemetry and mocap t_ns are sim ns since START, at any speed factor);
+// otherwise truth is placed on the recorder clock (recv_ns - start) and the
+// trial time is the largest robot clock (telemetry t_ns, ns since START).
+// Thread-safe: the DDS threads feed it, the orchestrator reads it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "ground_station/analysis/coverage.h"
+#include "idl/wire_types.h"
+
+namespace swarm::orchestrator {
+
+class LiveMonitor {
+ public:
+  // `subject_to_robot`: the trial's mocap subjects (others are ignored).
+  LiveMonitor(const analysis::ArenaPolygon& arena, const analysis::CoverageOptions& options,
+              std::map<std::string, std::string> subject_to_robot, bool shared_sim_clock);
+
+  // Recorder clock of START; samples before it are ignored (pre-trial motion).
+  void Start(int64_t start_recv_ns);
+
+  void OnTruth(const wire::MocapPose& pose, int64_t recv_ns);
+  void OnTelemetry(const wire::Telemetry& telemetry, int64_t recv_ns);
+
+  double coverage() const;
+  std::optional<double> t95_s() const;
+  // Largest trial time seen (s since START), 0 before any sample.
+  double trial_time_s() const;
+  // Telemetry samples of the current trial seen, per robot.
+  std::map<std::string, uint64_t> telemetry_counts() const;
+  // Recorder clock of each robot's last telemetry sample.
+  std::map<std::string, int64_t> last_telemetry_recv_ns() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::unique_ptr<analysis::CoverageGrid> grid_;
+  std::map<std::string, std::string> subject_to_robot_;
+  bool shared_;
+  int64_t start_recv_ns_ = -1;
+  int64_t trial_time_ns_ = 0;
+  std::map<std::string, uint64_t> telemetry_counts_;
+  std::map<std::string, int64_t> last_telemetry_recv_ns_;
+};
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,55 @@
+#include "ground_station/orchestrator/report_runner.h"
+
+#include <filesystem>
+
+#include "ground_station/log/log_reader.h"
+#include "ground_station/spec/spec_loader.h"
+
+namespace swarm::orchestrator {
+
+analysis::AnalysisOptions AnalysisOptionsForSpecText(const std::string& spec_text) {
+  analysis::AnalysisOptions options;
+  if (spec_text.empty()) return options;
+  try {
+    const spec::TrialSpec spec = spec::ParseTrialSpec(spec_text, "log:trial.spec_text");
+    options.coverage.cell_m = spec.coverage_cell_m;
+    options.coverage.robot_radius_m = spec.controller.robot_radius_m;
+  } catch (const spec::SpecError&) {
+    // A log recorded from a spec this version cannot read: defaults.
+  }
+  return options;
+}
+
+ReportOutcome ReportFromLog(const ReportRequest& request) {
+  namespace fs = std::filesystem;
+  log::LogReader reader(request.log_path);
+  const analysis::TrialData data = reader.ReadTrialData();
+  if (data.arena.vertices.size() < 3) {
+    throw std::runtime_error("log '" + request.log_path + "' has no arena (no trial row): was it recorded by swarm-gs?");
+  }
+  const std::optional<log::TrialRow> trial = reader.Trial();
+  ReportOutcome out;
+  out.info.log_file = "log.db";
+  if (trial) {
+    out.info.trial_id = trial->trial_id;
+    out.info.spec_path = trial->spec_path;
+    out.info.dds_vendor = trial->dds_vendor;
+    out.info.seed = static_cast<uint64_t>(trial->seed);
+    out.info.sim_speed = trial->sim_speed;
+    out.info.stop_reason = trial->stop_ns ? trial->stop_reason : "running or crashed (no stop recorded)";
+  }
+  out.info.params = reader.TrialParams();
+  out.analysis = analysis::AnalyzeTrial(data, AnalysisOptionsForSpecText(trial ? trial->spec_text : ""));
+  const fs::path dir = request.out_dir.empty() ? fs::path(request.log_path).parent_path() : fs::path(request.out_dir);
+  // The report links log.db; say where it really is when it lives elsewhere.
+  if (fs::absolute(dir) != fs::absolute(fs::path(request.log_path).parent_path()) ||
+      fs::path(request.log_path).filename() != "log.db") {
+    out.info.log_file = fs::relative(fs::absolute(request.log_path), fs::absolute(dir.empty() ? "." : dir)).string();
+  }
+  report::ReportOptions options;
+  options.figures = request.figures;
+  out.files = report::WriteReport(out.analysis, out.info, dir.empty() ? fs::path(".") : dir, options);
+  return out;
+}
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,33 @@
+// From a trial log to its report: read the log (read-only, so a growing log
+// works too), analyse it (swarm_analysis) and write the report files
+// (swarm_report) into a directory.
+#pragma once
+
+#include <string>
+
+#include "ground_station/analysis/trial_analysis.h"
+#include "ground_station/report/report.h"
+
+namespace swarm::orchestrator {
+
+struct ReportRequest {
+  std::string log_path;
+  std::string out_dir;   // empty: the log's directory
+  bool figures = true;   // PNGs
+};
+
+struct ReportOutcome {
+  analysis::TrialAnalysis analysis;
+  report::TrialInfo info;
+  report::ReportFiles files;
+};
+
+// Throws log::LogError (bad log) or std::runtime_error / std::invalid_argument
+// (analysis or report failure) with a message naming the file.
+ReportOutcome ReportFromLog(const ReportRequest& request);
+
+// Analysis options for a trial: the spec's coverage cell and robot radius
+// when the log's spec text parses, else the defaults.
+analysis::AnalysisOptions AnalysisOptionsForSpecText(const std::string& spec_text);
+
+}  // namespace swarm::orchestrator

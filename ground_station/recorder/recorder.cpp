@@ -1,0 +1,75 @@
+#include "ground_station/recorder/recorder.h"
+
+#include <chrono>
+
+namespace swarm::recorder {
+
+int64_t RecorderNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+namespace {
+
+log::RecvTimes Times(const dds::SampleInfo& info) {
+  return {info.receive_ns != 0 ? info.receive_ns : RecorderNowNs(), info.source_timestamp_ns};
+}
+
+}  // namespace
+
+struct Recorder::Readers {
+  std::unique_ptr<dds::Reader<wire::TrialCommand>> trial;
+  std::unique_ptr<dds::Reader<wire::AgentStatus>> status;
+  std::unique_ptr<dds::Reader<wire::Telemetry>> telemetry;
+  std::unique_ptr<dds::Reader<wire::RobotEvent>> events;
+  std::unique_ptr<dds::Reader<wire::MocapPose>> mocap;
+};
+
+Recorder::Recorder(dds::Participant& participant, log::LogWriter* writer, RecorderObservers observers)
+    : writer_(writer), observers_(std::move(observers)), readers_(std::make_unique<Readers>()) {
+  // Each callback: log first (the log is the record), then observe.
+  readers_->telemetry = std::make_unique<dds::Reader<wire::Telemetry>>(
+      participant, dds::ReaderCallbacks<wire::Telemetry>{[this](const wire::Telemetry& s, const dds::SampleInfo& i) {
+        if (writer_) writer_->Append(s, Times(i));
+        if (observers_.on_telemetry) observers_.on_telemetry(s, i);
+      }});
+  readers_->mocap = std::make_unique<dds::Reader<wire::MocapPose>>(
+      participant, dds::ReaderCallbacks<wire::MocapPose>{[this](const wire::MocapPose& s, const dds::SampleInfo& i) {
+        if (writer_) writer_->Append(s, Times(i));
+        if (observers_.on_mocap) observers_.on_mocap(s, i);
+      }});
+  readers_->events = std::make_unique<dds::Reader<wire::RobotEvent>>(
+      participant, dds::ReaderCallbacks<wire::RobotEvent>{[this](const wire::RobotEvent& s, const dds::SampleInfo& i) {
+        if (writer_) writer_->Append(s, Times(i));
+        if (observers_.on_event) observers_.on_event(s, i);
+      }});
+  readers_->trial = std::make_unique<dds::Reader<wire::TrialCommand>>(
+      participant,
+      dds::ReaderCallbacks<wire::TrialCommand>{[this](const wire::TrialCommand& s, const dds::SampleInfo& i) {
+        if (writer_) writer_->Append(s, Times(i));
+        if (observers_.on_command) observers_.on_command(s, i);
+      }});
+  dds::ReaderCallbacks<wire::AgentStatus> status;
+  status.on_sample = [this](const wire::AgentStatus& s, const dds::SampleInfo& i) {
+    if (writer_) writer_->Append(s, Times(i));
+    if (observers_.on_status) observers_.on_status(s, i);
+  };
+  status.on_instance_lost = [this](const std::string& robot_id) {
+    const int64_t start = loss_start_ns_.load();
+    if (writer_ && start >= 0) {  // logging on (trial running)
+      const int64_t now = RecorderNowNs();
+      writer_->WriteAgentLost(robot_id, now - start, now, "liveliness lost (no status writer alive)");
+    }
+    if (observers_.on_agent_lost) observers_.on_agent_lost(robot_id);
+  };
+  readers_->status = std::make_unique<dds::Reader<wire::AgentStatus>>(participant, std::move(status));
+}
+
+Recorder::~Recorder() {
+  // Readers first: no callback may run into a half-destroyed Recorder.
+  readers_.reset();
+}
+
+void Recorder::LogAgentLoss(int64_t start_ns) { loss_start_ns_.store(start_ns); }
+
+}  // namespace swarm::recorder
