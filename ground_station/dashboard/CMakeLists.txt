@@ -56,11 +56,11 @@ target_compile_options(swarm-dashboard PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm-dashboard PRIVATE swarm_dashboard spdlog::spdlog CLI11::CLI11)
 
 # --- tests ------------------------------------------------------------------
-# Test logs are written with the recorder library (swarm_log) from the
-# analysis library's synthetic trial.
-add_library(swarm_dashboard_synthetic_log STATIC synthetic_log.cpp)
+# Test logs are written with the recorder library (swarm_log), from a batch
+# simulator run (swarm_sim) or the analysis library's synthetic trial.
+add_library(swarm_dashboard_synthetic_log STATIC synthetic_log.cpp sim_log.cpp)
 target_compile_options(swarm_dashboard_synthetic_log PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_dashboard_synthetic_log PUBLIC swarm_analysis PRIVATE swarm_log)
+target_link_libraries(swarm_dashboard_synthetic_log PUBLIC swarm_analysis PRIVATE swarm_log swarm_sim)
 
 add_executable(dashboard_testlog synthetic_log_main.cpp)
 target_compile_options(dashboard_testlog PRIVATE ${SWARM_WARNINGS})

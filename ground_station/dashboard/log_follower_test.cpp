@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ground_station/dashboard/json_test_util.h"
+#include "ground_station/dashboard/sim_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
 
 namespace swarm::dashboard {
@@ -120,6 +121,36 @@ TEST(LogFollower, RecorderAlignedClockPutsSourcesOnTheTrialAxis) {
     ASSERT_GT(r["truth"].size(), 3u) << id << f.model()->RobotsJson().substr(0, 1500);
     EXPECT_NEAR(r["truth"][0].num, 0.0, 0.1) << id;  // first truth at START, not at the mocap epoch
   }
+}
+
+TEST(LogFollower, ShortSimulatorTrialShowsEveryPanel) {
+  const std::string path = TempLog("sim");
+  {
+    SimLog log({.path = path, .robots = 4, .duration_s = 20.0, .seed = 3});
+    log.Run(nullptr);
+    log.Stop();
+  }
+  LogFollower f(path, FollowerOptions{});
+  PollAll(f);
+  std::lock_guard<std::mutex> lock(f.mutex());
+  const TrialModel& m = *f.model();
+  EXPECT_FALSE(m.live());
+  EXPECT_NEAR(1e-9 * static_cast<double>(m.t_end_ns()), 20.0, 0.1);
+  EXPECT_GT(m.coverage_now(), 0.02);
+  EXPECT_GT(m.coverage_points(), 30u);
+  const Json robots = JsonParser::Parse(m.RobotsJson());
+  ASSERT_EQ(robots["robots"].size(), 4u);
+  for (const Json& r : robots["robots"].arr) {
+    EXPECT_EQ(r["kind"].str, "SIM");
+    EXPECT_EQ(r["dds_vendor"].str, "batch");
+    EXPECT_GT(r["telemetry_rows"].num, 300);  // 20 Hz
+    EXPECT_GT(r["truth_rows"].num, 1900);     // 100 Hz
+    EXPECT_EQ(r["alignment"]["status"].str, "ok") << r["robot_id"].str << ": " << r["alignment"]["detail"].str;
+  }
+  const Json fsm = JsonParser::Parse(m.FsmJson(100, std::nullopt, std::nullopt));
+  EXPECT_GE(fsm["states"].size(), 3u);  // the controller walks through several states
+  const Json trial = JsonParser::Parse(m.TrialJson());
+  EXPECT_EQ(trial["clock"].str, "shared_source_clock");
 }
 
 TEST(LogFollower, MissingOrForeignFilesAreErrorsNamingThePath) {

@@ -34,6 +34,38 @@ wire::FsmState StateAt(const std::vector<int64_t>& contacts_ns, int64_t t_ns, in
 
 }  // namespace
 
+void WriteTestTrialHeader(log::LogWriter& writer, const std::string& trial_id, double width_m, double height_m,
+                          double duration_s, uint64_t seed, int64_t start_ns) {
+  log::TrialInfo info;
+  info.trial_id = trial_id;
+  info.dds_vendor = "fastdds";
+  info.sim_speed = 1.0;
+  info.duration_s = duration_s;
+  info.stop_coverage = 0.95;
+  info.seed = seed;
+  info.arena.width_m = width_m;
+  info.arena.height_m = height_m;
+  info.arena.outer = {{0.0, 0.0}, {width_m, 0.0}, {width_m, height_m}, {0.0, height_m}};
+  info.arena.x_max_m = width_m;
+  info.arena.y_max_m = height_m;
+  writer.WriteTrial(info, start_ns - 1'000'000'000);
+  writer.MarkStart(start_ns);
+  writer.Flush();
+}
+
+void WriteMarkerEvent(log::LogWriter& writer, const std::string& robot_id, const std::string& trial_id,
+                      uint32_t seq, int64_t t_ns, int64_t recv_ns, const std::string& marker) {
+  wire::RobotEvent e;
+  e.robot_id = robot_id;
+  e.trial_id = trial_id;
+  e.seq = seq;
+  e.t_ns = t_ns;
+  e.kind = wire::EventKind::kFault;
+  e.detail = marker;
+  writer.Append(e, {.recv_ns = recv_ns, .src_ns = 0});
+  writer.Flush();
+}
+
 SyntheticLog::SyntheticLog(const SyntheticLogOptions& options) : options_(options) {
   data_ = analysis::MakeSyntheticTrial(options_.trial);
   SortByReceiveTime(data_.truth);
@@ -51,21 +83,9 @@ SyntheticLog::SyntheticLog(const SyntheticLogOptions& options) : options_(option
   }
 
   writer_ = std::make_unique<log::LogWriter>(log::LogWriterOptions{.path = options_.path});
-  log::TrialInfo info;
-  info.trial_id = options_.trial_id;
-  info.dds_vendor = "fastdds";
-  info.sim_speed = options_.trial.speed_factor;
-  info.duration_s = options_.trial.duration_s;
-  info.stop_coverage = 0.95;
-  info.seed = options_.trial.seed;
-  info.arena.width_m = options_.trial.arena_x_m;
-  info.arena.height_m = options_.trial.arena_y_m;
-  info.arena.outer = {{0.0, 0.0}, {options_.trial.arena_x_m, 0.0},
-                      {options_.trial.arena_x_m, options_.trial.arena_y_m}, {0.0, options_.trial.arena_y_m}};
-  info.arena.x_max_m = options_.trial.arena_x_m;
-  info.arena.y_max_m = options_.trial.arena_y_m;
   const int64_t start_ns = options_.trial.recorder_start_ns;
-  writer_->WriteTrial(info, start_ns - 1'000'000'000);
+  WriteTestTrialHeader(*writer_, options_.trial_id, options_.trial.arena_x_m, options_.trial.arena_y_m,
+                       options_.trial.duration_s, options_.trial.seed, start_ns);
   for (const auto& a : data_.agents) {
     writer_->WriteSlot(a.robot_id, spec::SlotMode::kAuto, a.mocap_subject);
     wire::AgentStatus status;
@@ -77,7 +97,6 @@ SyntheticLog::SyntheticLog(const SyntheticLogOptions& options) : options_(option
     status.mocap_subject = a.mocap_subject;
     writer_->Append(status, {.recv_ns = start_ns, .src_ns = 0});
   }
-  writer_->MarkStart(start_ns);
   writer_->Flush();
 }
 
@@ -145,15 +164,8 @@ void SyntheticLog::AdvanceTo(double t_s) {
 }
 
 void SyntheticLog::AppendMarkerEvent(const std::string& marker) {
-  wire::RobotEvent e;
-  e.robot_id = data_.agents.front().robot_id;
-  e.trial_id = options_.trial_id;
-  e.seq = marker_seq_++;
-  e.t_ns = t_written_ns_;
-  e.kind = wire::EventKind::kFault;
-  e.detail = marker;
-  writer_->Append(e, {.recv_ns = RecvAt(t_written_ns_), .src_ns = 0});
-  writer_->Flush();
+  WriteMarkerEvent(*writer_, data_.agents.front().robot_id, options_.trial_id, marker_seq_++, t_written_ns_,
+                   RecvAt(t_written_ns_), marker);
 }
 
 void SyntheticLog::Stop() {

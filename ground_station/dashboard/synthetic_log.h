@@ -21,6 +21,15 @@ class LogWriter;
 
 namespace swarm::dashboard {
 
+// Writes the trial row (rectangular arena [0, width] x [0, height]), START
+// at `start_ns` (recorder clock) and commits: shared by the test log writers.
+void WriteTestTrialHeader(log::LogWriter& writer, const std::string& trial_id, double width_m, double height_m,
+                          double duration_s, uint64_t seed, int64_t start_ns);
+// One FAULT event on `robot_id` with `detail` = marker (what the browser test
+// looks for), committed.
+void WriteMarkerEvent(log::LogWriter& writer, const std::string& robot_id, const std::string& trial_id,
+                      uint32_t seq, int64_t t_ns, int64_t recv_ns, const std::string& marker);
+
 struct SyntheticLogOptions {
   std::string path;
   std::string trial_id = "synthetic";
