@@ -29,6 +29,7 @@ if(SWARM_BUILD_TESTS)
     LIBS swarm_dds
     LABELS dds)
   target_compile_definitions(swarm_dds_test PRIVATE
-    SWARM_DDS_TEST_WRITER="$<TARGET_FILE:swarm_dds_test_writer>")
+    SWARM_DDS_TEST_WRITER="$<TARGET_FILE:swarm_dds_test_writer>"
+    SWARM_DDS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   add_dependencies(swarm_dds_test swarm_dds_test_writer)
 endif()

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <utility>
@@ -154,11 +155,10 @@ TEST(EventBurst, TenThousandCycloneToCyclone) { ExpectEventBurst(kCyclone, kCycl
 
 // --- the writer process --------------------------------------------------
 
-// A child process running swarm_dds_test_writer; killed when destroyed.
-class WriterProcess {
+// A child process (its stdout piped to us); killed when destroyed.
+class ChildProcess {
  public:
-  WriterProcess(Vendor vendor, int domain, const std::string& robot_id, const std::string& config = "",
-                std::vector<std::pair<std::string, std::string>> env = {}) {
+  explicit ChildProcess(std::vector<std::string> args, std::vector<std::pair<std::string, std::string>> env = {}) {
     int out[2];
     if (pipe(out) != 0) throw std::runtime_error("pipe");
     pid_ = fork();
@@ -168,37 +168,30 @@ class WriterProcess {
       close(out[0]);
       close(out[1]);
       for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
-      std::vector<std::string> args = {SWARM_DDS_TEST_WRITER, "--vendor", std::string(VendorName(vendor)),
-                                        "--domain", std::to_string(domain), "--robot-id", robot_id};
-      if (!config.empty()) {
-        args.push_back("--config");
-        args.push_back(config);
-      }
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
-      execv(argv[0], argv.data());
+      execvp(argv[0], argv.data());
       _exit(127);
     }
     close(out[1]);
     stdout_fd_ = out[0];
   }
-  ~WriterProcess() {
+  ~ChildProcess() {
     Kill();
     close(stdout_fd_);
   }
 
-  // Waits for the child's "ready" line; false if it exited first.
-  bool WaitReady() {
-    char buf[64];
-    std::string text;
+  // Reads the child's stdout until it contains `text`; false if it closed first.
+  bool WaitForOutput(const std::string& text) {
+    char buf[256];
     ssize_t n;
-    while ((n = read(stdout_fd_, buf, sizeof(buf))) > 0) {
-      text.append(buf, static_cast<size_t>(n));
-      if (text.find("ready") != std::string::npos) return true;
+    while (output_.find(text) == std::string::npos && (n = read(stdout_fd_, buf, sizeof(buf))) > 0) {
+      output_.append(buf, static_cast<size_t>(n));
     }
-    return false;
+    return output_.find(text) != std::string::npos;
   }
+  bool WaitReady() { return WaitForOutput("ready"); }
   void Kill() {
     if (pid_ > 0) {
       kill(pid_, SIGKILL);
@@ -217,6 +210,26 @@ class WriterProcess {
  private:
   pid_t pid_ = -1;
   int stdout_fd_ = -1;
+  std::string output_;
+};
+
+// swarm_dds_test_writer as a writer (or, with role "reader", a reader).
+std::vector<std::string> HelperArgs(Vendor vendor, int domain, const std::string& robot_id,
+                                    const std::string& config = "", const std::string& role = "writer") {
+  std::vector<std::string> args = {SWARM_DDS_TEST_WRITER, "--vendor", std::string(VendorName(vendor)),
+                                   "--domain", std::to_string(domain), "--robot-id", robot_id, "--role", role};
+  if (!config.empty()) {
+    args.push_back("--config");
+    args.push_back(config);
+  }
+  return args;
+}
+
+class WriterProcess : public ChildProcess {
+ public:
+  WriterProcess(Vendor vendor, int domain, const std::string& robot_id, const std::string& config = "",
+                std::vector<std::pair<std::string, std::string>> env = {})
+      : ChildProcess(HelperArgs(vendor, domain, robot_id, config), std::move(env)) {}
 };
 
 // Killing the writer process is seen by the reader within 2 s, both as a
@@ -384,13 +397,13 @@ constexpr const char* kCycloneBadInterface = R"(<?xml version="1.0" encoding="UT
 
 TEST(Config, CycloneConfigFileIsApplied) {
   const std::string path = WriteTempFile("swarm_dds_bad_nic.xml", kCycloneBadInterface);
-  WriterProcess child(kCyclone, 36, "x", path);
+  WriterProcess child(kCyclone, 38, "x", path);
   EXPECT_EQ(child.Wait(), 2);
 }
 
 TEST(Config, CycloneUriEnvIsApplied) {
   const std::string path = WriteTempFile("swarm_dds_bad_nic_env.xml", kCycloneBadInterface);
-  WriterProcess child(kCyclone, 37, "x", "", {{"CYCLONEDDS_URI", "file://" + path}});
+  WriterProcess child(kCyclone, 38, "x", "", {{"CYCLONEDDS_URI", "file://" + path}});
   EXPECT_EQ(child.Wait(), 2);
 }
 
@@ -398,7 +411,7 @@ TEST(Config, MissingConfigFileNamesIt) {
   for (Vendor v : {kFast, kCyclone}) {
     ParticipantOptions options;
     options.vendor = v;
-    options.domain_id = 39;
+    options.domain_id = 38;  // never joins
     options.config_file = "/nonexistent/swarm.xml";
     try {
       Participant::Create(options);
@@ -407,6 +420,56 @@ TEST(Config, MissingConfigFileNamesIt) {
       EXPECT_NE(std::string(e.what()).find("/nonexistent/swarm.xml"), std::string::npos) << e.what();
     }
   }
+}
+
+// The example configurations in swarm_dds/config/, pointed at loopback.
+std::string ExampleConfig(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::ifstream in(std::string(SWARM_DDS_CONFIG_DIR) + "/" + name);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(text.empty()) << name;
+  for (const auto& [from, to] : edits) {
+    size_t at;
+    while ((at = text.find(from)) != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return WriteTempFile("swarm_dds_example_" + name, text);
+}
+
+// Lab WiFi without multicast, mixed vendors: both sides discover by unicast
+// to a peer list (the example configs, with every peer on loopback).
+TEST(Config, UnicastPeersAcrossVendors) {
+  const std::string cyclone = ExampleConfig("cyclonedds_peers.xml", {{"192.168.1.10", "127.0.0.1"},
+                                                                     {"192.168.1.21", "127.0.0.1"},
+                                                                     {"192.168.1.22", "127.0.0.1"}});
+  const std::string fast = ExampleConfig("fastdds_peers.xml", {{"192.168.1.10", "127.0.0.1"},
+                                                               {"192.168.1.21", "127.0.0.1"},
+                                                               {"192.168.1.22", "127.0.0.1"}});
+  WriterProcess writer(kCyclone, 36, "cyclone_unicast", cyclone);
+  ASSERT_TRUE(writer.WaitReady());
+  ChildProcess fast_reader(HelperArgs(kFast, 36, "r", fast, "reader"));
+  EXPECT_TRUE(fast_reader.WaitForOutput("got cyclone_unicast"));
+  ChildProcess cyclone_reader(HelperArgs(kCyclone, 36, "r", cyclone, "reader"));
+  EXPECT_TRUE(cyclone_reader.WaitForOutput("got cyclone_unicast"));
+}
+
+// Fast DDS through a discovery server (what `fastdds discovery` runs;
+// Debian package fastdds-tools), configured by the example XML and by
+// ROS_DISCOVERY_SERVER. The server binary is started directly: the `fastdds`
+// Python wrapper would leave it running when killed.
+TEST(Config, FastDdsDiscoveryServer) {
+  if (std::system("command -v fast-discovery-server > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "fast-discovery-server (package fastdds-tools) not installed";
+  }
+  const std::string port = "21839";  // this test's own port (domain 39)
+  const std::string client = ExampleConfig("fastdds_discovery_client.xml",
+                                           {{"192.168.1.10", "127.0.0.1"}, {"11811", port}});
+  ChildProcess server({"fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p", port});
+  ASSERT_TRUE(server.WaitForOutput("Server is running"));
+  WriterProcess writer(kFast, 39, "via_server", client);
+  ASSERT_TRUE(writer.WaitReady());
+  ChildProcess by_file(HelperArgs(kFast, 39, "r", client, "reader"));
+  EXPECT_TRUE(by_file.WaitForOutput("got via_server"));
+  ChildProcess by_env(HelperArgs(kFast, 39, "r", "", "reader"), {{"ROS_DISCOVERY_SERVER", "127.0.0.1:" + port}});
+  EXPECT_TRUE(by_env.WaitForOutput("got via_server"));
 }
 
 }  // namespace

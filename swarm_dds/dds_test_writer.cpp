@@ -1,16 +1,19 @@
-// swarm_dds_test_writer: a separate writer process for dds_test.cpp.
+// swarm_dds_test_writer: a separate DDS process for dds_test.cpp.
 //
-// Joins a domain, writes one AgentStatus for --robot-id (reliable,
-// transient-local, 1 s liveliness lease) and then waits to be killed; the
-// test kills it with SIGKILL to check that readers notice. Exits by itself
-// after --lifetime-s so a crashed test leaves nothing behind.
+// Writer (default): joins a domain, writes one AgentStatus for --robot-id
+// (reliable, transient-local, 1 s liveliness lease) and then waits to be
+// killed; the test kills it with SIGKILL to check that readers notice.
+// Reader (--role reader): waits for an AgentStatus, prints "got ID", exits 0.
+// Both exit by themselves after --lifetime-s (reader: exit code 4) so a
+// crashed test leaves nothing behind.
 //
 //   swarm_dds_test_writer --vendor fastdds|cyclonedds --domain N --robot-id ID
-//                         [--config FILE] [--lifetime-s S]
+//                         [--role writer|reader] [--config FILE] [--lifetime-s S]
 //
-// Prints "ready" on stdout once the sample is written. Exit code 2 (with the
-// reason on stderr) if the participant cannot be created.
+// The writer prints "ready" on stdout once the sample is written. Exit code 2
+// (with the reason on stderr) if the participant cannot be created.
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
   swarm::dds::ParticipantOptions options;
   std::string robot_id = "writer";
   double lifetime_s = 60.0;
+  bool reader_role = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const std::string value = argv[i + 1];
@@ -34,6 +38,8 @@ int main(int argc, char** argv) {
       robot_id = value;
     } else if (flag == "--config") {
       options.config_file = value;
+    } else if (flag == "--role") {
+      reader_role = value == "reader";
     } else if (flag == "--lifetime-s") {
       lifetime_s = std::stod(value);
     } else {
@@ -44,6 +50,22 @@ int main(int argc, char** argv) {
   try {
     options.name = "swarm_dds_test_writer";
     auto participant = swarm::dds::Participant::Create(options);
+    if (reader_role) {
+      std::mutex mutex;
+      std::condition_variable cv;
+      std::string got;
+      swarm::dds::ReaderCallbacks<swarm::wire::AgentStatus> callbacks;
+      callbacks.on_sample = [&](const swarm::wire::AgentStatus& s, const swarm::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        got = s.robot_id;
+        cv.notify_all();
+      };
+      swarm::dds::Reader<swarm::wire::AgentStatus> reader(*participant, callbacks);
+      std::unique_lock<std::mutex> lock(mutex);
+      if (!cv.wait_for(lock, std::chrono::duration<double>(lifetime_s), [&] { return !got.empty(); })) return 4;
+      std::printf("got %s\n", got.c_str());
+      return 0;
+    }
     swarm::dds::Writer<swarm::wire::AgentStatus> writer(*participant);
     swarm::wire::AgentStatus status = swarm::dds::testing::MakeAgentStatus();
     status.robot_id = robot_id;
