@@ -1,6 +1,7 @@
 #include "ground_station/analysis/trial_analysis.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 
@@ -89,7 +90,9 @@ TrialAnalysis AnalyzeTrial(const TrialData& data, const AnalysisOptions& options
       continue;
     }
     RobotResult& r = out.robots[static_cast<size_t>(cached_robot)];
-    if (s.occluded) {
+    // A non-finite pose is as good as an occluded one (the recorder rejects
+    // such rows, but a hand-made log may hold them).
+    if (s.occluded || !std::isfinite(s.x_m) || !std::isfinite(s.y_m) || !std::isfinite(s.yaw_rad)) {
       ++r.truth_occluded;
       continue;
     }
@@ -119,6 +122,10 @@ TrialAnalysis AnalyzeTrial(const TrialData& data, const AnalysisOptions& options
       cached_index = robot_index[s.robot_id];
     }
     RobotResult& r = out.robots[cached_index];
+    if (!std::isfinite(s.x_m) || !std::isfinite(s.y_m) || !std::isfinite(s.yaw_rad)) {
+      ++r.odom_invalid;
+      continue;
+    }
     const int64_t tau = s.t_ns + odom_offset_ns[cached_index];
     last_ns = std::max(last_ns, tau);
     r.odom.Add({tau, s.x_m, s.y_m, s.yaw_rad});

@@ -41,7 +41,8 @@ struct RobotResult {
   AgentInfo agent;
   PoseTrack truth;  // trial time, mocap frame, valid poses only
   PoseTrack odom;   // trial time, odom frame
-  size_t truth_occluded = 0;  // occluded frames of its subject
+  size_t truth_occluded = 0;  // occluded (or non-finite) frames of its subject
+  size_t odom_invalid = 0;    // telemetry rows with a non-finite pose, skipped
   RobotAlignment alignment;
   RobotEventStats events;
 };

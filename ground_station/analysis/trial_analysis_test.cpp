@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "ground_station/analysis/synthetic_trial.h"
 
@@ -116,6 +117,19 @@ TEST(TrialAnalysisTest, UnclaimedSubjectsAreIgnoredAndUnknownRobotsAdded) {
   ASSERT_EQ(a.robots.size(), 4u);
   EXPECT_EQ(a.robots[3].agent.robot_id, "stray");
   EXPECT_EQ(a.robots[3].alignment.status, AlignmentStatus::kNoTruth);
+}
+
+TEST(TrialAnalysisTest, NonFinitePosesAreSkippedNotPropagated) {
+  TrialData data = MakeSyntheticTrial(Base());
+  data.truth[100].x_m = std::numeric_limits<double>::quiet_NaN();
+  data.truth[200].yaw_rad = std::numeric_limits<double>::infinity();
+  data.odom[50].y_m = std::numeric_limits<double>::quiet_NaN();
+  const TrialAnalysis a = AnalyzeTrial(data, AnalysisOptions{});
+  EXPECT_EQ(a.robots[0].truth_occluded, 2u);
+  EXPECT_EQ(a.robots[0].odom_invalid, 1u);
+  ASSERT_EQ(a.robots[0].alignment.status, AlignmentStatus::kOk);
+  EXPECT_NEAR(*a.robots[0].alignment.scale, 1.5, 1e-3);
+  EXPECT_TRUE(std::isfinite(a.coverage_final));
 }
 
 TEST(TrialAnalysisTest, WallContactsAreBoundaryCollisions) {

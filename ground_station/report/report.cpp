@@ -102,6 +102,7 @@ void WriteAlignmentJson(JsonWriter& j, const RobotResult& r) {
   j.Field("detail", al.detail);
   j.IntField("pairs", static_cast<int64_t>(al.pairs));
   j.IntField("odom_samples", static_cast<int64_t>(al.odom_samples));
+  j.IntField("odom_invalid", static_cast<int64_t>(r.odom_invalid));
   j.IntField("truth_samples", static_cast<int64_t>(al.truth_samples));
   j.IntField("truth_occluded", static_cast<int64_t>(r.truth_occluded));
   const bool ok = al.status == AlignmentStatus::kOk;
@@ -279,7 +280,7 @@ void WriteHtml(const TrialAnalysis& a, const TrialInfo& trial, const std::filesy
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Trial "
     << Html(trial.trial_id) << "</title>\n<style>\n"
     << "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}\n"
-    << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}\n"
+    << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right;white-space:nowrap}\n"
     << "th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}img{max-width:100%;border:1px solid #eee}\n"
     << "</style></head><body>\n";
   o << "<h1>Trial " << Html(trial.trial_id) << "</h1>\n<table>\n";
