@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "robot_agent/camera/calibrate.h"
 #include "robot_agent/camera/color_classifier.h"
 #include "robot_agent/camera/synthetic_frames.h"
 
@@ -47,6 +48,22 @@ int main(int argc, char** argv) {
     std::printf("case=%s frame_px=%dx%d process_width_px=%d iterations=%d mean_us=%.1f p50_us=%.1f p95_us=%.1f max_us=%.1f\n",
                 c.name, spec.width_px, spec.height_px, process_width, iterations, mean, us[us.size() / 2],
                 us[us.size() * 95 / 100], us.back());
+  }
+  // Misrecognition against illuminance (cf. thesis Table 4-2): the standard
+  // synthetic set (robots 5-45 cm, boundary 5-40 cm, neither) at each light.
+  for (double light : {1.0, 0.7, 0.45, 0.3, 0.2, 0.12, 0.08}) {
+    const ConfusionMatrix m = Evaluate(classifier, StandardSet(light, 5, 77));
+    using swarm::wire::CameraClass;
+    const double boundary_total = m.at(CameraClass::kBoundary, CameraClass::kRobot) +
+                                  m.at(CameraClass::kBoundary, CameraClass::kBoundary) +
+                                  m.at(CameraClass::kBoundary, CameraClass::kNeither);
+    std::printf("case=confusion process_width_px=%d light=%.2f frames=%d accuracy=%.3f robot_ok=%d/%d boundary_ok=%d/%d neither_ok=%d/%d "
+                "boundary_as_neither=%d boundary_misrecognition=%.2f\n",
+                process_width, light, m.total(), m.accuracy(), m.at(CameraClass::kRobot, CameraClass::kRobot), 25,
+                m.at(CameraClass::kBoundary, CameraClass::kBoundary), 20,
+                m.at(CameraClass::kNeither, CameraClass::kNeither), 15,
+                m.at(CameraClass::kBoundary, CameraClass::kNeither),
+                1.0 - m.at(CameraClass::kBoundary, CameraClass::kBoundary) / boundary_total);
   }
   return 0;
 }
