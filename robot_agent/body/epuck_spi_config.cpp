@@ -87,20 +87,7 @@ EpuckSpiConfig ParseEpuckSpiConfig(const YAML::Node& root, const std::string& fi
   try {
     Validate(c);
   } catch (const std::invalid_argument& e) {
-    // Point at the line of the offending key ("motion.axle_m = ...").
-    const std::string what = e.what();
-    const std::string path = what.substr(0, what.find_first_of(" :"));
-    const std::string section = path.substr(0, path.find('.'));
-    // (Node::reset, not operator=: assigning a yaml-cpp Node overwrites the
-    // node it refers to.)
-    YAML::Node where;
-    where.reset(root);
-    if (root[section]) {
-      where.reset(root[section]);
-      const std::string key = path.find('.') == std::string::npos ? "" : path.substr(path.find('.') + 1);
-      if (!key.empty() && where.IsMap() && where[key]) where.reset(where[key]);
-    }
-    throw std::invalid_argument(y::Where(file, where) + ": " + what);
+    y::RethrowAtKey(file, root, e);  // e.g. "robot.yaml:12: motion.axle_m = -1: must be > 0"
   }
   return c;
 }

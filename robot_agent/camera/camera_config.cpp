@@ -56,19 +56,7 @@ CameraConfig ParseCameraConfig(const YAML::Node& root, const std::string& file) 
   try {
     Validate(c);
   } catch (const std::invalid_argument& e) {
-    // Point at the offending key's line ("camera.robot.sat_min_frac = ...").
-    const std::string what = e.what();
-    const std::string path = what.substr(0, what.find_first_of(" :/"));
-    YAML::Node where;  // Node::reset, never operator= (that overwrites the referred node)
-    where.reset(camera ? camera : root);
-    std::string rest = path.substr(path.find('.') + 1);
-    while (!rest.empty() && where.IsMap()) {
-      const std::string key = rest.substr(0, rest.find('.'));
-      if (!where[key]) break;
-      where.reset(where[key]);
-      rest = rest.find('.') == std::string::npos ? "" : rest.substr(rest.find('.') + 1);
-    }
-    throw std::invalid_argument(yaml::Where(file, where) + ": " + what);
+    yaml::RethrowAtKey(file, root, e);  // e.g. "robot.yaml:9: camera.robot.sat_min_frac = 2: ..."
   }
   return c;
 }

@@ -62,6 +62,25 @@ void Read(const std::string& file, const YAML::Node& node, const std::string& pa
   }
 }
 
+// Re-throws a validation error ("motion.axle_m = -1: must be > 0") prefixed
+// with FILE:LINE of the key it names, found by walking `root` along the
+// dotted path before the first ' ', ':' or '/'; the deepest existing node
+// gives the line.
+[[noreturn]] inline void RethrowAtKey(const std::string& file, const YAML::Node& root, const std::exception& error) {
+  const std::string what = error.what();
+  std::string rest = what.substr(0, what.find_first_of(" :/"));
+  YAML::Node where;  // Node::reset, never operator= (that overwrites the node referred to)
+  where.reset(root);
+  while (!rest.empty() && where.IsMap()) {
+    const std::size_t dot = rest.find('.');
+    const std::string key = rest.substr(0, dot);
+    if (!where[key]) break;
+    where.reset(where[key]);
+    rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+  }
+  throw std::invalid_argument(Where(file, where) + ": " + what);
+}
+
 // Loads a YAML file; a syntax error names the file and line.
 inline YAML::Node LoadFile(const std::string& file) {
   try {
