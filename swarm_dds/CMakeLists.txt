@@ -32,4 +32,13 @@ if(SWARM_BUILD_TESTS)
     SWARM_DDS_TEST_WRITER="$<TARGET_FILE:swarm_dds_test_writer>"
     SWARM_DDS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   add_dependencies(swarm_dds_test swarm_dds_test_writer)
+  # The conversion tests see the generated types directly.
+  if(SWARM_WITH_FASTDDS)
+    target_sources(swarm_dds_test PRIVATE fastdds/convert_test.cpp fastdds/convert.cpp)
+    target_link_libraries(swarm_dds_test PRIVATE swarm_idl_fastdds)
+  endif()
+  if(SWARM_WITH_CYCLONEDDS)
+    target_sources(swarm_dds_test PRIVATE cyclonedds/convert_test.cpp cyclonedds/convert.cpp)
+    target_link_libraries(swarm_dds_test PRIVATE swarm_idl_cyclone)
+  endif()
 endif()

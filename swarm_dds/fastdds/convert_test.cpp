@@ -1,0 +1,53 @@
+// Plain -> Fast DDS generated -> plain for every type, no network: a field
+// missing from either direction of the conversion breaks operator==.
+#include "swarm_dds/fastdds/convert.h"
+
+#include <gtest/gtest.h>
+
+#include "swarm_dds/dds_test_util.h"
+
+namespace swarm::dds::fast {
+namespace {
+
+template <typename Plain>
+void ExpectRoundTrip(const Plain& in) {
+  typename GenOf<Plain>::Type gen;
+  ToGen(in, gen);
+  Plain out;
+  FromGen(gen, out);
+  EXPECT_EQ(out, in);
+  EXPECT_FALSE(out == Plain{});  // the sample really is non-default
+}
+
+TEST(FastDdsConvert, EveryTypeRoundTrips) {
+  ExpectRoundTrip(testing::MakeTrialCommand(3));
+  ExpectRoundTrip(testing::MakeAgentStatus(3));
+  ExpectRoundTrip(testing::MakeTelemetry(3));
+  ExpectRoundTrip(testing::MakeRobotEvent(3));
+  ExpectRoundTrip(testing::MakeMocapPose(3));
+  ExpectRoundTrip(testing::MakeVirtualProximity(3));
+  ExpectRoundTrip(testing::MakeBodySensors(3));
+  ExpectRoundTrip(testing::MakeBodyCommand(3));
+}
+
+TEST(FastDdsConvert, ControllerParamsEveryField) {
+  const wire::ControllerParams in = testing::MakeTrialCommand().params;
+  msg::ControllerParams gen;
+  ToGen(in, gen);
+  wire::ControllerParams out;
+  FromGen(gen, out);
+  EXPECT_EQ(out, in);
+  EXPECT_FALSE(out == wire::ControllerParams{});
+}
+
+TEST(FastDdsConvert, EmptySequenceAndStrings) {
+  const wire::TrialCommand in;  // empty strings, no robot ids
+  msg::TrialCommand gen;
+  ToGen(in, gen);
+  wire::TrialCommand out = testing::MakeTrialCommand();
+  FromGen(gen, out);
+  EXPECT_EQ(out, in);
+}
+
+}  // namespace
+}  // namespace swarm::dds::fast
