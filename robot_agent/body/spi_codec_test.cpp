@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace swarm::body::spi {
@@ -154,6 +155,73 @@ TEST(SpiCodec, DspicReplyIsNotShifted) {
   EXPECT_EQ(f[48], 0xA0);  // batt 4000 = 0x0FA0 in word 24
   EXPECT_EQ(f[49], 0x0F);
   EXPECT_EQ(DecodeSensors(f), s);
+}
+
+// The Linux side's structs as the extension board's C code declares them
+// (Figure 2-6, bit fields of struct cmd_t / led_cmd_t in declaration order),
+// laid out by this compiler's ABI: the codec's bytes must be the same. On an
+// ARM build this checks the board's ABI (the EABI allocates bit fields from
+// bit 0 and is little-endian, like x86-64).
+struct FigCmd {
+  uint16_t set_motor : 1, set_led : 1, reset : 1, cal_ir : 1, cal_acc : 1, read_ir : 1, read_light : 1,
+      read_mic : 1, read_acc : 1, reserved : 7;
+};
+struct FigLedCmd {
+  uint16_t led0 : 1, led1 : 1, led2 : 1, led3 : 1, led4 : 1, led5 : 1, led6 : 1, led7 : 1, bodyled : 1,
+      frontled : 1, reserved : 6;
+};
+struct FigTxbuf {
+  FigCmd cmd;
+  int16_t left_motor;
+  int16_t right_motor;
+  FigLedCmd led_cmd;
+  int16_t led_cycle;
+  int16_t reserved[19];
+  int16_t dummy;
+};
+struct FigRxbuf {
+  int16_t ir[8], acc[3], mic[3], amb[8], tacl, tacr, batt;
+};
+static_assert(sizeof(FigTxbuf) == kBytes && sizeof(FigRxbuf) == kBytes);
+
+TEST(SpiCodec, MatchesTheFigureStructsAsTheCompilerLaysThemOut) {
+  FigTxbuf tx{};
+  tx.cmd.set_motor = 1;
+  tx.cmd.read_acc = 1;
+  tx.cmd.cal_ir = 1;
+  tx.left_motor = -321;
+  tx.right_motor = 777;
+  tx.led_cmd.led3 = 1;
+  tx.led_cmd.frontled = 1;
+  tx.led_cycle = 12;
+  Frame from_struct;
+  std::memcpy(from_struct.data(), &tx, kBytes);
+  Command c;
+  c.cmd = cmd_bit::kSetMotor | cmd_bit::kReadAcc | cmd_bit::kCalIr;
+  c.left_steps_s = -321;
+  c.right_steps_s = 777;
+  c.leds = (led_bit::kRing0 << 3) | led_bit::kFront;
+  c.led_cycle = 12;
+  EXPECT_EQ(EncodeCommand(c), from_struct);
+
+  FigRxbuf rx{};
+  for (int i = 0; i < 8; ++i) rx.ir[i] = static_cast<int16_t>(100 * i - 50);
+  rx.acc[2] = -2000;
+  rx.mic[1] = 55;
+  rx.amb[7] = 3999;
+  rx.tacl = -30000;
+  rx.tacr = 30000;
+  rx.batt = 3210;
+  Frame received;
+  std::memcpy(received.data(), &rx, kBytes);
+  const Sensors s = DecodeSensors(received);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(s.ir[i], rx.ir[i]);
+  EXPECT_EQ(s.acc[2], -2000);
+  EXPECT_EQ(s.mic[1], 55);
+  EXPECT_EQ(s.amb[7], 3999);
+  EXPECT_EQ(s.tacl, -30000);
+  EXPECT_EQ(s.tacr, 30000);
+  EXPECT_EQ(s.batt, 3210);
 }
 
 }  // namespace
