@@ -89,7 +89,8 @@ if(SWARM_BUILD_TESTS)
               --server $<TARGET_FILE:swarm-dashboard>
               --testlog $<TARGET_FILE:dashboard_testlog>
               --out ${CMAKE_CURRENT_BINARY_DIR}/browser_test)
-    set_tests_properties(dashboard_browser PROPERTIES LABELS "dashboard;browser" TIMEOUT 300)
+    # RUN_SERIAL: its 1 s live-latency check should not compete for the 2 cores.
+    set_tests_properties(dashboard_browser PROPERTIES LABELS "dashboard;browser" TIMEOUT 300 RUN_SERIAL TRUE)
   else()
     message(WARNING "dashboard: node not found: the browser test (dashboard_browser) is not registered")
   endif()

@@ -235,6 +235,7 @@ void TrialModel::AddEvent(const analysis::EventSample& row) {
   }
   ++events_total_;
   events_.push_back({row, events_total_, t_ns});
+  t_end_ns_ = std::max(t_end_ns_, t_ns);
   if (events_.size() > options_.max_events) events_.erase(events_.begin(), events_.begin() + events_.size() / 10);
   Touch(&stamps_.events);
 }

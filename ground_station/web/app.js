@@ -56,6 +56,9 @@ async function getJson(path) {
   return body;
 }
 
+// Natural order: epuck2 before epuck10.
+const byId = (a, b) => a.localeCompare(b, undefined, { numeric: true });
+
 function robotColour(id) {
   const ids = state.trial ? state.trial.robots : [];
   const k = Math.max(0, ids.indexOf(id));
@@ -170,15 +173,18 @@ async function onUpdate(msg) {
       const s = msg.stamps;
       state.live = msg.live;
       state.tEnd = Math.max(state.tEnd, msg.t_end_s);
+      // Every changed resource is fetched at once and drawn as soon as it
+      // arrives (the small, latency-critical ones are not held up by the rest).
       const jobs = [];
-      if (s.trial !== state.trialStamp) jobs.push(loadTrial());
-      if (s.coverage !== state.coverage.stamp) jobs.push(fetchCoverage());
-      if (s.tracks !== state.tracksStamp) jobs.push(fetchTracks());
-      if (s.robots !== state.robotsStamp) jobs.push(fetchRobots());
-      if (s.events !== state.eventsStamp) jobs.push(fetchEvents());
+      const job = (p) => jobs.push(p.then(scheduleRender));
+      if (s.events !== state.eventsStamp) job(fetchEvents());
+      if (s.coverage !== state.coverage.stamp) job(fetchCoverage());
+      if (s.trial !== state.trialStamp) job(loadTrial());
+      if (s.robots !== state.robotsStamp) job(fetchRobots());
+      if (s.tracks !== state.tracksStamp) job(fetchTracks());
       const now = performance.now();
-      if (s.coverage !== state.mapStamp && now - lastMapFetch > MAP_UPDATE_MS) jobs.push(fetchMap());
-      if (s.fsm !== state.fsmStamp && now - lastFsmFetch > MAP_UPDATE_MS) jobs.push(fetchFsm());
+      if (s.coverage !== state.mapStamp && now - lastMapFetch > MAP_UPDATE_MS) job(fetchMap());
+      if (s.fsm !== state.fsmStamp && now - lastFsmFetch > MAP_UPDATE_MS) job(fetchFsm());
       await Promise.all(jobs);
       state.trialStamp = s.trial;
       state.eventsStamp = s.events;
@@ -238,11 +244,14 @@ function render() {
   $("coverage-value").textContent = fmt(100 * coverageAt(t), 1, " %");
   $("t95-value").textContent = state.coverage.t95 === null ? "not reached" : `${state.coverage.t95.toFixed(1)} s`;
   $("message").textContent = window.SWARM_CHART_MISSING || state.error || "";
-  drawArena(t);
-  drawCoverageChart(t);
-  drawRobotsTable();
-  drawFsm(t);
-  drawEvents(t);
+  // Per-panel draw times (ms), read by the browser test.
+  const timing = {};
+  for (const [name, draw] of [["arena", drawArena], ["chart", drawCoverageChart], ["table", drawRobotsTable], ["fsm", drawFsm], ["events", drawEvents]]) {
+    const t0 = performance.now();
+    draw(t);
+    timing[name] = performance.now() - t0;
+  }
+  state.timing = timing;
 }
 
 // C at trial time t: the last series point at or before t.
@@ -279,36 +288,43 @@ function fitCanvas(canvas) {
   return dpr;
 }
 
-function magma(f) {
-  const x = Math.min(Math.max(f, 0), 1) * (MAGMA.length - 1);
-  const i = Math.min(Math.floor(x), MAGMA.length - 2), u = x - i;
-  return MAGMA[i].map((c, k) => Math.round(c + u * (MAGMA[i + 1][k] - c)));
-}
+// 256-entry colour table of the "when covered" ramp (early dark, late light).
+const MAGMA_LUT = (() => {
+  const lut = new Uint8Array(256 * 3);
+  for (let n = 0; n < 256; n++) {
+    const x = (n / 255) * (MAGMA.length - 1);
+    const i = Math.min(Math.floor(x), MAGMA.length - 2), u = x - i;
+    for (let k = 0; k < 3; k++) lut[3 * n + k] = Math.round(MAGMA[i][k] + u * (MAGMA[i + 1][k] - MAGMA[i][k]));
+  }
+  return lut;
+})();
 
 let mapCanvas = null, mapKey = "";
+let fsmCache = null, fsmCacheKey = "";
 function coverageImage(t) {
   const m = state.map;
   if (!m || !m.values) return null;
-  const key = `${state.mapStamp}:${t.toFixed(2)}:${m.cols}x${m.rows}`;
+  const limit = Math.floor(t / m.t_unit_s) + 1;  // cells covered by t have 1 <= value <= limit
+  const key = `${state.mapStamp}:${limit}:${m.cols}x${m.rows}`;
   if (mapKey === key) return mapCanvas;
   mapCanvas = mapCanvas || document.createElement("canvas");
   mapCanvas.width = m.cols;
   mapCanvas.height = m.rows;
   const ctx = mapCanvas.getContext("2d");
   const img = ctx.createImageData(m.cols, m.rows);
-  const limit = t / m.t_unit_s + 1;
-  const span = Math.max(t, 1e-3);
+  const px = img.data;
+  const scale = 255 / Math.max(limit - 1, 1);
   for (let j = 0; j < m.rows; j++) {
     const row = m.rows - 1 - j;  // image rows go down, y goes up
     for (let i = 0; i < m.cols; i++) {
       const v = m.values[j * m.cols + i];
-      const k = 4 * (row * m.cols + i);
       if (v === 0xffff) continue;  // outside the arena: transparent
+      const k = 4 * (row * m.cols + i);
       if (v === 0 || v > limit) {
-        img.data.set([229, 231, 235, 255], k);
+        px[k] = 229; px[k + 1] = 231; px[k + 2] = 235; px[k + 3] = 255;
       } else {
-        const [r, g, b] = magma(((v - 1) * m.t_unit_s) / span);
-        img.data.set([r, g, b, 200], k);
+        const c = 3 * Math.min(255, Math.round((v - 1) * scale));
+        px[k] = MAGMA_LUT[c]; px[k + 1] = MAGMA_LUT[c + 1]; px[k + 2] = MAGMA_LUT[c + 2]; px[k + 3] = 210;
       }
     }
   }
@@ -371,6 +387,8 @@ function drawArena(t) {
     ctx.stroke();
   }
   let drawn = 0;
+  // Many robots: thinner, lighter paths and no labels, so the map stays readable.
+  const crowded = Object.keys(state.tracks).length > 12;
   for (const [id, tr] of Object.entries(state.tracks)) {
     const colour = robotColour(id);
     // Ghost: the robot's own belief, mapped into the arena by the fit.
@@ -393,14 +411,16 @@ function drawArena(t) {
     }
     const n = lastAtOrBefore(tr.truth, t);
     if (n < 0) continue;
-    ctx.lineWidth = 1.6 * dpr;
+    ctx.lineWidth = (crowded ? 0.8 : 1.6) * dpr;
     ctx.strokeStyle = colour;
+    ctx.globalAlpha = crowded ? 0.6 : 1;
     ctx.beginPath();
     for (let i = 0; i <= n; i++) {
       const x = T.X(tr.truth[3 * i + 1]), y = T.Y(tr.truth[3 * i + 2]);
       i ? ctx.lineTo(x, y) : ctx.moveTo(x, y);
     }
     ctx.stroke();
+    ctx.globalAlpha = 1;
     drawn += n + 1;
     // The body at time t (the newest raw pose when following the end).
     let px = tr.truth[3 * n + 1], py = tr.truth[3 * n + 2], yaw = null;
@@ -422,9 +442,11 @@ function drawArena(t) {
                  T.Y(py + 1.6 * state.trial.robot_radius_m * Math.sin(yaw)));
       ctx.stroke();
     }
-    ctx.fillStyle = "#111827";
-    ctx.font = `${11 * dpr}px system-ui, sans-serif`;
-    ctx.fillText(id, T.X(px) + r + 2 * dpr, T.Y(py) - r);
+    if (!crowded) {
+      ctx.fillStyle = "#111827";
+      ctx.font = `${11 * dpr}px system-ui, sans-serif`;
+      ctx.fillText(id, T.X(px) + r + 2 * dpr, T.Y(py) - r);
+    }
   }
   state.arenaPointsDrawn = drawn;
 }
@@ -470,9 +492,14 @@ function drawCoverageChart(t) {
   charts.coverage.update("none");
 }
 
+let tableKey = "";
 function drawRobotsTable() {
+  // Rebuilt only when the robots document changed.
+  const key = `${state.epoch}:${state.robotsStamp}:${state.robots.length}`;
+  if (key === tableKey) return;
+  tableKey = key;
   const body = $("robots").tBodies[0];
-  const rows = state.robots.map((r) => {
+  const rows = [...state.robots].sort((a, b) => byId(a.robot_id, b.robot_id)).map((r) => {
     const a = r.alignment || {};
     const tr = document.createElement("tr");
     tr.dataset.robot = r.robot_id;
@@ -506,7 +533,7 @@ function drawRobotsTable() {
 function drawFsm(t) {
   const canvas = $("fsm");
   const f = state.fsm;
-  const ids = f ? Object.keys(f.robots) : [];
+  const ids = f ? Object.keys(f.robots).sort(byId) : [];
   const rowH = Math.max(6, Math.min(18, Math.floor(300 / Math.max(ids.length, 1))));
   canvas.style.height = `${Math.max(60, ids.length * rowH + 24)}px`;
   const dpr = fitCanvas(canvas);
@@ -514,29 +541,45 @@ function drawFsm(t) {
   ctx.clearRect(0, 0, canvas.width, canvas.height);
   if (!f) return;
   const left = 70 * dpr, top = 4 * dpr, width = canvas.width - left - 8 * dpr, h = rowH * dpr;
-  ctx.font = `${Math.min(11, rowH - 1) * dpr}px system-ui, sans-serif`;
-  ctx.textBaseline = "middle";
-  ids.forEach((id, row) => {
-    const bins = f.robots[id];
-    const y = top + row * h;
-    ctx.fillStyle = "#374151";
-    ctx.fillText(id, 4 * dpr, y + h / 2);
-    const w = width / bins.length;
-    bins.forEach((s, k) => {
-      if (s < 0) return;
-      ctx.fillStyle = FSM_COLOURS[f.states[s]] || "#9ca3af";
-      ctx.fillRect(left + k * w, y + 1, Math.ceil(w), h - 2);
-    });
-  });
-  // Time axis and slider cursor.
   const span = f.t1_s - f.t0_s;
   const xAt = (tt) => left + ((tt - f.t0_s) / span) * width;
-  ctx.fillStyle = "#6b7280";
-  const yAxis = top + ids.length * h + 10 * dpr;
-  for (let k = 0; k <= 5; k++) {
-    const tt = f.t0_s + (k * span) / 5;
-    ctx.fillText(`${tt.toFixed(0)} s`, Math.min(xAt(tt), canvas.width - 40 * dpr), yAxis);
+  // The bins only change with new data: drawn once into a cached canvas, the
+  // slider then only moves the cursor.
+  const key = `${state.fsmStamp}:${f.t1_s}:${canvas.width}x${canvas.height}`;
+  if (fsmCacheKey !== key) {
+    fsmCache = fsmCache || document.createElement("canvas");
+    fsmCache.width = canvas.width;
+    fsmCache.height = canvas.height;
+    const c = fsmCache.getContext("2d");
+    c.clearRect(0, 0, fsmCache.width, fsmCache.height);
+    c.font = `${Math.min(11, rowH - 1) * dpr}px system-ui, sans-serif`;
+    c.textBaseline = "middle";
+    ids.forEach((id, row) => {
+      const bins = f.robots[id];
+      const y = top + row * h;
+      c.fillStyle = "#374151";
+      c.fillText(id, 4 * dpr, y + h / 2);
+      const w = width / bins.length;
+      // One rectangle per run of equal bins.
+      for (let k = 0; k < bins.length;) {
+        let e = k + 1;
+        while (e < bins.length && bins[e] === bins[k]) e++;
+        if (bins[k] >= 0) {
+          c.fillStyle = FSM_COLOURS[f.states[bins[k]]] || "#9ca3af";
+          c.fillRect(left + k * w, y + 1, Math.ceil((e - k) * w), h - 2);
+        }
+        k = e;
+      }
+    });
+    c.fillStyle = "#6b7280";
+    const yAxis = top + ids.length * h + 10 * dpr;
+    for (let k = 0; k <= 5; k++) {
+      const tt = f.t0_s + (k * span) / 5;
+      c.fillText(`${tt.toFixed(0)} s`, Math.min(xAt(tt), canvas.width - 40 * dpr), yAxis);
+    }
+    fsmCacheKey = key;
   }
+  ctx.drawImage(fsmCache, 0, 0);
   ctx.strokeStyle = "rgba(17,24,39,.7)";
   ctx.lineWidth = 1.5 * dpr;
   ctx.beginPath();
@@ -557,9 +600,19 @@ function drawFsm(t) {
   }
 }
 
+let eventsKey = "";
 function drawEvents(t) {
   const body = $("events").tBodies[0];
-  const shown = state.events.filter((e) => e.t_s <= t + 1e-6).slice(-300).reverse();
+  let shownUpTo = state.events.length;
+  if (state.sliderT !== null) {
+    shownUpTo = 0;
+    while (shownUpTo < state.events.length && state.events[shownUpTo].t_s <= t + 1e-6) shownUpTo++;
+  }
+  const key = `${state.epoch}:${state.eventsLastId}:${shownUpTo}`;
+  if (key === eventsKey) return;
+  eventsKey = key;
+  // Following the end shows everything received; scrubbing shows what had happened by t.
+  const shown = state.events.slice(0, shownUpTo).slice(-300).reverse();
   const fresh = new Set(state.freshEvents || []);
   state.freshEvents = [];
   body.replaceChildren(...shown.map((e) => {
