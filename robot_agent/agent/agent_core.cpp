@@ -155,13 +155,18 @@ void AgentCore::Shutdown(int64_t t_ns) {
   EndTrial("signal");
 }
 
-void AgentCore::PublishEvent(EventKind kind, const std::string& detail) {
+wire::RobotEvent AgentCore::NewEvent(EventKind kind) {
   wire::RobotEvent e;
   e.robot_id = identity_.robot_id;
   e.trial_id = trial_id_;
   e.seq = event_seq_++;
   e.t_ns = t_ns_;
   e.kind = kind;
+  return e;
+}
+
+void AgentCore::PublishEvent(EventKind kind, const std::string& detail) {
+  wire::RobotEvent e = NewEvent(kind);
   if (controller_) {
     e.pose = controller_->pose_odom();
     e.memory_size = static_cast<uint32_t>(controller_->memory().size());
@@ -171,12 +176,7 @@ void AgentCore::PublishEvent(EventKind kind, const std::string& detail) {
 }
 
 void AgentCore::PublishControllerEvent(const controller::Event& c) {
-  wire::RobotEvent e;
-  e.robot_id = identity_.robot_id;
-  e.trial_id = trial_id_;
-  e.seq = event_seq_++;
-  e.t_ns = t_ns_;
-  e.kind = c.kind;
+  wire::RobotEvent e = NewEvent(c.kind);
   e.pose = c.pose_odom;
   e.point_x_m = c.point_x_m;
   e.point_y_m = c.point_y_m;

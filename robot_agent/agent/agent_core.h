@@ -76,6 +76,7 @@ class AgentCore {
  private:
   void SetState(wire::AgentState state, const std::string& message);
   void EndTrial(const std::string& why);
+  wire::RobotEvent NewEvent(wire::EventKind kind);  // header fields, next seq
   void PublishEvent(wire::EventKind kind, const std::string& detail);
   void PublishControllerEvent(const controller::Event& event);
   void PublishTelemetry(const controller::SensorFrame& frame, const controller::StepOutput& out);

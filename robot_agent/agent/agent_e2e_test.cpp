@@ -82,6 +82,51 @@ int WaitExit(pid_t pid, std::chrono::milliseconds timeout) {
   return -1;
 }
 
+// The ground-station side of a test: readers of everything the agent
+// publishes and the swarm/trial writer, on one vendor and domain.
+struct TestStation {
+  TestStation(dds::Vendor vendor, int domain)
+      : participant(Create(vendor, domain)),
+        status(*participant, Collect(o, &Observer::status)),
+        telemetry(*participant, Collect(o, &Observer::telemetry)),
+        events(*participant, Collect(o, &Observer::events)),
+        trial(*participant) {}
+  static std::unique_ptr<dds::Participant> Create(dds::Vendor vendor, int domain) {
+    dds::ParticipantOptions opts;
+    opts.vendor = vendor;
+    opts.domain_id = domain;
+    opts.name = "agent_e2e_test";
+    return dds::Participant::Create(opts);
+  }
+  // Waits until the agent's writers and its trial reader are matched with
+  // ours (events are volatile: only matched readers get them).
+  bool WaitMatched(std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (events.MatchedWriters() < 1 || telemetry.MatchedWriters() < 1 || trial.MatchedReaders() < 1) {
+      if (std::chrono::steady_clock::now() >= end) return false;
+      std::this_thread::sleep_for(20ms);
+    }
+    return true;
+  }
+  static wire::TrialCommand Command(const std::string& trial_id, wire::TrialAction action, uint32_t seq,
+                                    std::vector<std::string> robots) {
+    wire::TrialCommand c;
+    c.trial_id = trial_id;
+    c.action = action;
+    c.seq = seq;
+    c.seed = 42;
+    c.robot_ids = std::move(robots);
+    return c;
+  }
+
+  Observer o;
+  std::unique_ptr<dds::Participant> participant;
+  dds::Reader<wire::AgentStatus> status;
+  dds::Reader<wire::Telemetry> telemetry;
+  dds::Reader<wire::RobotEvent> events;
+  dds::Writer<wire::TrialCommand> trial;
+};
+
 struct Pairing {
   const char* agent_vendor;
   const char* test_vendor;
@@ -95,16 +140,8 @@ class AgentEndToEnd : public ::testing::TestWithParam<Pairing> {};
 
 TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
   const Pairing p = GetParam();
-  dds::ParticipantOptions opts;
-  opts.vendor = dds::ParseVendor(p.test_vendor);
-  opts.domain_id = p.domain;
-  opts.name = "agent_e2e_test";
-  auto participant = dds::Participant::Create(opts);
-  Observer o;
-  dds::Reader<wire::AgentStatus> status(*participant, Collect(o, &Observer::status));
-  dds::Reader<wire::Telemetry> telemetry(*participant, Collect(o, &Observer::telemetry));
-  dds::Reader<wire::RobotEvent> events(*participant, Collect(o, &Observer::events));
-  dds::Writer<wire::TrialCommand> trial(*participant);
+  TestStation station(dds::ParseVendor(p.test_vendor), p.domain);
+  Observer& o = station.o;
 
   const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-11", "--body", "replay", "--replay", kScript, "--dds",
                              p.agent_vendor, "--domain", std::to_string(p.domain), "--log-level", "warn"});
@@ -116,26 +153,15 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
     }
   } reaper{agent};
 
-  // The agent announces itself; wait until its writers are matched with ours
-  // (events are volatile: only matched readers get them).
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kIdle); }, 15s)) << "no IDLE status";
-  const auto match_end = std::chrono::steady_clock::now() + 10s;
-  while ((events.MatchedWriters() < 1 || telemetry.MatchedWriters() < 1 || trial.MatchedReaders() < 1) &&
-         std::chrono::steady_clock::now() < match_end) {
-    std::this_thread::sleep_for(20ms);
-  }
-  ASSERT_GE(events.MatchedWriters(), 1);
+  ASSERT_TRUE(station.WaitMatched(10s));
   EXPECT_EQ(o.status.back().dds_vendor, p.agent_vendor);
   EXPECT_EQ(o.status.back().kind, wire::AgentKind::kReal);
 
-  wire::TrialCommand start;
-  start.trial_id = "e2e-" + std::to_string(p.domain);
-  start.action = wire::TrialAction::kStart;
-  start.seq = 1;
-  start.seed = 42;
-  start.robot_ids = {"epuck-9", "epuck-11"};
+  wire::TrialCommand start =
+      TestStation::Command("e2e-" + std::to_string(p.domain), wire::TrialAction::kStart, 1, {"epuck-9", "epuck-11"});
   start.params.memory_time_s = 10.0;
-  ASSERT_TRUE(trial.Write(start));
+  ASSERT_TRUE(station.trial.Write(start));
 
   // Run past the first obstacles of the script (tick ~510 and ~1010, 100 Hz).
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kRunning); }, 10s));
@@ -145,7 +171,7 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
   wire::TrialCommand stop = start;
   stop.action = wire::TrialAction::kStop;
   stop.seq = 2;
-  ASSERT_TRUE(trial.Write(stop));
+  ASSERT_TRUE(station.trial.Write(stop));
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kFinished); }, 10s));
   ASSERT_TRUE(o.WaitFor([&] { return !o.events.empty() && o.events.back().kind == wire::EventKind::kTrialStop; }, 5s));
   // Halted: no telemetry after the stop.
@@ -215,28 +241,14 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
 
 // SIGINT during a trial: motors stopped, trial_stop "signal", FINISHED, exit 0.
 TEST(AgentProcess, SigintMidTrialStopsCleanly) {
-  dds::ParticipantOptions opts;
-  opts.vendor = dds::Vendor::kCycloneDds;
-  opts.domain_id = 42;
-  auto participant = dds::Participant::Create(opts);
-  Observer o;
-  dds::Reader<wire::AgentStatus> status(*participant, Collect(o, &Observer::status));
-  dds::Reader<wire::RobotEvent> events(*participant, Collect(o, &Observer::events));
-  dds::Writer<wire::TrialCommand> trial(*participant);
+  TestStation station(dds::Vendor::kCycloneDds, 42);
+  Observer& o = station.o;
   const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-3", "--body", "replay", "--body-opt", "script=" + kScript,
                              "--dds", "fastdds", "--domain", "42", "--telemetry-hz", "10", "--log-level", "warn"});
   ASSERT_GT(agent, 0);
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kIdle); }, 15s));
-  const auto match_end = std::chrono::steady_clock::now() + 10s;
-  while ((events.MatchedWriters() < 1 || trial.MatchedReaders() < 1) && std::chrono::steady_clock::now() < match_end) {
-    std::this_thread::sleep_for(20ms);
-  }
-  wire::TrialCommand start;
-  start.trial_id = "sigint";
-  start.action = wire::TrialAction::kStart;
-  start.seq = 1;
-  start.robot_ids = {"epuck-3"};
-  ASSERT_TRUE(trial.Write(start));
+  ASSERT_TRUE(station.WaitMatched(10s));
+  ASSERT_TRUE(station.trial.Write(TestStation::Command("sigint", wire::TrialAction::kStart, 1, {"epuck-3"})));
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kRunning); }, 10s));
   std::this_thread::sleep_for(500ms);
   kill(agent, SIGINT);
@@ -251,12 +263,8 @@ TEST(AgentProcess, SigintMidTrialStopsCleanly) {
 // A body that cannot be made (missing script): FAULT status naming the
 // problem, exit 1; a bad flag: usage error, exit non-zero, no crash.
 TEST(AgentProcess, BadBodyPublishesFaultAndExits) {
-  dds::ParticipantOptions opts;
-  opts.vendor = dds::Vendor::kFastDds;
-  opts.domain_id = 43;
-  auto participant = dds::Participant::Create(opts);
-  Observer o;
-  dds::Reader<wire::AgentStatus> status(*participant, Collect(o, &Observer::status));
+  TestStation station(dds::Vendor::kFastDds, 43);
+  Observer& o = station.o;
   const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-4", "--body", "replay", "--replay", "/nonexistent.txt",
                              "--dds", "cyclonedds", "--domain", "43", "--log-level", "off"});
   ASSERT_GT(agent, 0);
