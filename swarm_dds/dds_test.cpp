@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -250,6 +251,7 @@ void ExpectKilledWriterReported(Vendor writer_vendor, Vendor reader_vendor, int 
   const bool seen = status.WaitUntil([&] { return status.liveliness_locked().back().alive_count == 0; }, 10s);
   const auto elapsed = Clock::now() - t0;
   ASSERT_TRUE(seen) << "loss never reported";
+  std::printf("writer loss reported after %.3f s\n", std::chrono::duration<double>(elapsed).count());
   EXPECT_LT(elapsed, 2s) << "reported after " << std::chrono::duration<double>(elapsed).count() << " s";
   EXPECT_GE(status.liveliness().back().not_alive_count, 1);
   EXPECT_TRUE(status.WaitUntil([&] { return !status.lost_locked().empty(); }, 2s)) << "no on_instance_lost";

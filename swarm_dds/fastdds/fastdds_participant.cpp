@@ -120,10 +120,10 @@ class FastReader final : public RawReader, private fdds::DataReaderListener {
       throw std::runtime_error("fastdds: cannot create reader on " + topic->get_name());
     }
   }
-  ~FastReader() override {
-    reader_->set_listener(nullptr);
-    subscriber_->delete_datareader(reader_);
-  }
+  // Deleting the reader with the listener still attached: a callback that is
+  // running meanwhile still finds every member alive (the body runs before
+  // members are destroyed), and none starts after the reader is gone.
+  ~FastReader() override { subscriber_->delete_datareader(reader_); }
 
   int MatchedWriters() const override { return matched_.load(); }
 
