@@ -1,0 +1,40 @@
+# ground_station/sweep: parameter sweeps of batch-mode trials (experiments/).
+# Included from experiments/CMakeLists.txt (after ground_station/, so the
+# swarm-gs target exists and gets the `sweep` subcommand linked in).
+add_library(swarm_sweep STATIC
+  sweep_spec.cpp
+  sweep_trial.cpp
+  results_csv.cpp
+  summary.cpp
+  sweep_runner.cpp
+  sweep_outputs.cpp
+  sweep_command.cpp
+)
+target_compile_options(swarm_sweep PRIVATE ${SWARM_WARNINGS})
+target_include_directories(swarm_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarm_sweep
+  PUBLIC swarm_spec swarm_analysis swarm_sim yaml-cpp
+  PRIVATE swarm_report swarm::opencv CLI11::CLI11 Threads::Threads)
+
+# swarm-sweep: the same subcommand as a stand-alone executable.
+add_executable(swarm-sweep sweep_main.cpp)
+target_compile_options(swarm-sweep PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm-sweep PRIVATE swarm_sweep CLI11::CLI11)
+
+# swarm-gs sweep: registered in ground_station/cli/swarm_gs_main.cpp.
+if(TARGET swarm-gs)
+  target_link_libraries(swarm-gs PRIVATE swarm_sweep)
+endif()
+
+swarm_add_test(sweep_test
+  SOURCES
+    sweep_spec_test.cpp
+    results_csv_test.cpp
+    summary_test.cpp
+    sweep_runner_test.cpp
+  LIBS swarm_sweep
+  LABELS ground_station
+)
+if(TARGET sweep_test)
+  target_compile_definitions(sweep_test PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

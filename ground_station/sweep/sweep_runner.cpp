@@ -1,0 +1,124 @@
+#include "ground_station/sweep/sweep_runner.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "ground_station/sweep/sweep_trial.h"
+
+namespace swarm::sweep {
+
+void SweepOptions::Validate() const {
+  if (reps < 0) throw std::invalid_argument("reps = " + std::to_string(reps) + ": must be >= 1 (0: the spec's)");
+  if (jobs < 1) throw std::invalid_argument("jobs = " + std::to_string(jobs) + ": must be >= 1");
+  if (out_dir.empty()) throw std::invalid_argument("out: an output directory is required");
+}
+
+ResultsTable EmptyTable(const SweepSpec& sweep) {
+  ResultsTable t;
+  for (const SweepParam& p : sweep.params) t.param_columns.push_back(p.key);
+  t.metric_columns = MetricColumns(sweep.metric);
+  return t;
+}
+
+std::string ProgressLine(size_t done, size_t total, double elapsed_s) {
+  constexpr int kWidth = 30;
+  const double f = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
+  std::string bar(kWidth, '.');
+  for (int i = 0; i < static_cast<int>(f * kWidth + 1e-9); ++i) bar[static_cast<size_t>(i)] = '#';
+  char buf[160];
+  if (done == 0) {
+    std::snprintf(buf, sizeof buf, "[%s] %zu/%zu %3.0f%% %.1f s elapsed, ETA --", bar.c_str(), done, total, 100 * f,
+                  elapsed_s);
+  } else {
+    const double eta = elapsed_s / static_cast<double>(done) * static_cast<double>(total - done);
+    std::snprintf(buf, sizeof buf, "[%s] %zu/%zu %3.0f%% %.1f s elapsed, ETA %.0f s", bar.c_str(), done, total,
+                  100 * f, elapsed_s, eta);
+  }
+  return buf;
+}
+
+SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::ostream& progress) {
+  options.Validate();
+  const int reps = options.reps > 0 ? options.reps : sweep.reps;
+  const std::filesystem::path csv = options.out_dir / "results.csv";
+  const ResultsTable empty = EmptyTable(sweep);
+  const ResultsTable existing = ReadResults(csv, empty.param_columns, empty.metric_columns);
+  std::set<std::string> done_keys;
+  for (const ResultRow& r : existing.rows) done_keys.insert(TrialKey(r.params, r.rep));
+
+  struct Job {
+    GridPoint point;
+    int rep;
+  };
+  std::vector<Job> jobs;
+  SweepStats stats;
+  const std::vector<GridPoint> grid = ExpandGrid(sweep);
+  // Rep-major order: a sweep cut short has every grid point at similar reps.
+  for (int rep = 0; rep < reps; ++rep) {
+    for (const GridPoint& p : grid) {
+      ++stats.trials;
+      if (done_keys.count(TrialKey(p.Values(sweep.params), rep))) {
+        ++stats.skipped;
+        continue;
+      }
+      jobs.push_back({p, rep});
+    }
+  }
+  ResultsWriter writer(csv, existing);
+  const TrialSettings settings{sweep.metric, sweep.escape_distance_m, sweep.coverage_inset_m};
+
+  std::atomic<size_t> next{0};
+  std::mutex progress_mutex;
+  size_t finished = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto report = [&](const std::string& error) {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++finished;
+    if (!error.empty()) {
+      ++stats.failed;
+      progress << "\n" << error << "\n";
+    }
+    if (options.progress) progress << "\r" << ProgressLine(finished, jobs.size(), elapsed()) << std::flush;
+  };
+  auto worker = [&] {
+    while (true) {
+      const size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      const Job& job = jobs[i];
+      const uint64_t seed = TrialSeed(sweep.base.sim.seed, job.rep);
+      std::string error;
+      try {
+        const auto start = std::chrono::steady_clock::now();
+        const TrialMetrics m = RunSweepTrial(BuildTrialSpec(sweep, job.point, seed), settings);
+        ResultRow row;
+        row.params = job.point.Values(sweep.params);
+        row.rep = job.rep;
+        row.seed = seed;
+        for (const auto& [name, value] : m) row.metrics.push_back(value);
+        row.trial_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        writer.Append(row);
+      } catch (const std::exception& e) {
+        error = "trial " + job.point.Label(sweep.params) + " rep " + std::to_string(job.rep) + " failed: " + e.what();
+      }
+      report(error);
+    }
+  };
+  if (options.progress) progress << ProgressLine(0, jobs.size(), 0.0) << std::flush;
+  std::vector<std::thread> threads;
+  const int n = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
+  for (int t = 0; t < n; ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (options.progress) progress << "\n";
+  stats.run = jobs.size() - stats.failed;
+  stats.wall_s = elapsed();
+  return stats;
+}
+
+}  // namespace swarm::sweep

@@ -1,0 +1,242 @@
+#include "ground_station/sweep/sweep_trial.h"
+
+#include <cmath>
+
+#include "ground_station/spec/sim_spec_builder.h"
+#include "sim_agents/batch.h"
+
+namespace swarm::sweep {
+
+std::vector<std::string> MetricColumns(MetricKind kind) {
+  std::vector<std::string> c = {"t95_s", "t95_reach_s", "coverage_final", "sim_time_s"};
+  switch (kind) {
+    case MetricKind::kCoverage: break;
+    case MetricKind::kMisrecognition:
+      c.insert(c.end(), {"boundary_collisions", "boundary_misrecognised", "misrecognition_rate", "robot_collisions",
+                         "robot_as_boundary"});
+      break;
+    case MetricKind::kSelfScale:
+      c.insert(c.end(), {"robots", "aligned_robots", "scale", "extent_ratio_x", "extent_ratio_y", "extent_product",
+                         "ate_rmse_m"});
+      break;
+    case MetricKind::kEscape: c.insert(c.end(), {"entered", "escaped", "escape_s", "contacts"}); break;
+  }
+  return c;
+}
+
+namespace {
+
+analysis::ArenaPolygon ArenaOf(const spec::TrialSpec& spec) {
+  analysis::ArenaPolygon a;
+  for (const spec::Point2& p : spec.arena.outer) a.vertices.push_back({p.x_m, p.y_m});
+  for (const auto& hole : spec.arena.obstacles) {
+    std::vector<analysis::Point2> h;
+    for (const spec::Point2& p : hole) h.push_back({p.x_m, p.y_m});
+    a.holes.push_back(std::move(h));
+  }
+  return a;
+}
+
+sim::SimSpec SimSpecOf(const spec::TrialSpec& spec) {
+  std::vector<std::string> ids;
+  for (const spec::RobotSlot& s : spec.robots) ids.push_back(s.id);
+  sim::SimSpec s = spec::BuildSimSpec(spec, ids, spec.name);
+  sim::Validate(s);
+  return s;
+}
+
+double YawOf(const wire::MocapPose& m) { return 2.0 * std::atan2(m.qz, m.qw); }
+
+// Runs the batch trial; `collect_all` keeps telemetry and events for the full
+// analysis, otherwise only the live coverage grid is fed (coverage sweeps:
+// the cheap path). Stops at spec.stop.coverage when > 0.
+struct Collected {
+  analysis::TrialData data;
+  std::unique_ptr<analysis::CoverageGrid> grid;
+  std::unique_ptr<analysis::CoverageGrid> reach;  // inset arena; null when no inset
+  double sim_time_s = 0.0;
+};
+
+Collected Run(const spec::TrialSpec& spec, bool collect_all, double inset_m) {
+  const sim::SimSpec sim_spec = SimSpecOf(spec);
+  Collected c;
+  c.data.arena = ArenaOf(spec);
+  for (const sim::RobotSpec& r : sim_spec.robots) {
+    analysis::AgentInfo a;
+    a.robot_id = r.id;
+    a.kind = wire::AgentKind::kSim;
+    a.dds_vendor = "batch";
+    a.mocap_subject = r.mocap_subject;
+    c.data.agents.push_back(a);
+  }
+  analysis::CoverageOptions cov;
+  cov.cell_m = spec.coverage_cell_m;
+  cov.robot_radius_m = sim_spec.robot_radius_m;
+  c.grid = std::make_unique<analysis::CoverageGrid>(c.data.arena, cov);
+  if (inset_m > 0.0) {
+    const spec::Arena& a = spec.arena;
+    c.reach = std::make_unique<analysis::CoverageGrid>(
+        analysis::ArenaPolygon::Rectangle(a.x_min_m + inset_m, a.y_min_m + inset_m, a.x_max_m - inset_m,
+                                          a.y_max_m - inset_m),
+        cov);
+  }
+  analysis::CoverageGrid* const stop_grid = c.reach ? c.reach.get() : c.grid.get();
+  const double stop_coverage = spec.stop.coverage;
+
+  sim::BatchCallbacks cb;
+  cb.on_truth = [&](const wire::MocapPose& m) {
+    if (m.occluded) return;
+    c.grid->Add(m.subject, m.t_ns, m.x_m, m.y_m);
+    if (c.reach) c.reach->Add(m.subject, m.t_ns, m.x_m, m.y_m);
+    if (collect_all) {
+      analysis::TruthSample t;
+      t.subject = m.subject;
+      t.frame = m.frame;
+      t.t_ns = m.t_ns;
+      t.recv_ns = m.t_ns;
+      t.x_m = m.x_m;
+      t.y_m = m.y_m;
+      t.z_m = m.z_m;
+      t.yaw_rad = YawOf(m);
+      c.data.truth.push_back(std::move(t));
+    }
+  };
+  if (collect_all) {
+    cb.on_telemetry = [&](const wire::Telemetry& t) {
+      analysis::OdomSample o;
+      o.robot_id = t.robot_id;
+      o.seq = t.seq;
+      o.t_ns = t.t_ns;
+      o.recv_ns = t.t_ns;
+      o.x_m = t.pose.x_m;
+      o.y_m = t.pose.y_m;
+      o.yaw_rad = t.pose.yaw_rad;
+      o.fsm_state = t.fsm_state;
+      o.odom_distance_m = t.odom_distance_m;
+      c.data.odom.push_back(std::move(o));
+    };
+    cb.on_event = [&](const wire::RobotEvent& e) {
+      analysis::EventSample s;
+      s.robot_id = e.robot_id;
+      s.seq = e.seq;
+      s.t_ns = e.t_ns;
+      s.recv_ns = e.t_ns;
+      s.kind = e.kind;
+      s.x_m = e.pose.x_m;
+      s.y_m = e.pose.y_m;
+      s.yaw_rad = e.pose.yaw_rad;
+      s.point_x_m = e.point_x_m;
+      s.point_y_m = e.point_y_m;
+      s.obstacle_kind = e.obstacle_kind;
+      s.camera_class = e.camera_class;
+      s.sensor = e.sensor;
+      s.angle_rad = e.angle_rad;
+      s.detail = e.detail;
+      c.data.events.push_back(std::move(s));
+    };
+  }
+  if (stop_coverage > 0.0) {
+    cb.should_stop = [&](uint64_t) { return stop_grid->coverage() >= stop_coverage; };
+  }
+  const sim::BatchResult r = sim::RunBatch(sim_spec, cb);
+  c.sim_time_s = r.sim_time_s;
+  c.grid->Finish(static_cast<int64_t>(std::llround(r.sim_time_s * 1e9)));
+  if (c.reach) c.reach->Finish(static_cast<int64_t>(std::llround(r.sim_time_s * 1e9)));
+  return c;
+}
+
+analysis::AnalysisOptions OptionsOf(const spec::TrialSpec& spec, const TrialSettings& settings) {
+  analysis::AnalysisOptions o;
+  o.clock.mode = analysis::ClockMode::kSharedSourceClock;  // the sim clock is the trial clock
+  o.coverage.cell_m = spec.coverage_cell_m;
+  o.events.escape_distance_m = settings.escape_distance_m;
+  return o;
+}
+
+std::optional<double> Ratio(size_t num, size_t den) {
+  if (den == 0) return std::nullopt;
+  return static_cast<double>(num) / static_cast<double>(den);
+}
+
+}  // namespace
+
+analysis::TrialAnalysis AnalyzeSweepTrial(const spec::TrialSpec& spec, const TrialSettings& settings) {
+  Collected c = Run(spec, /*collect_all=*/true, settings.coverage_inset_m);
+  return analysis::AnalyzeTrial(c.data, OptionsOf(spec, settings));
+}
+
+TrialMetrics RunSweepTrial(const spec::TrialSpec& spec, const TrialSettings& settings) {
+  const bool full = settings.metric != MetricKind::kCoverage;
+  Collected c = Run(spec, full, settings.coverage_inset_m);
+  TrialMetrics m;
+  m.emplace_back("t95_s", c.grid->t_target_s());
+  m.emplace_back("t95_reach_s", c.reach ? c.reach->t_target_s() : c.grid->t_target_s());
+  m.emplace_back("coverage_final", c.grid->coverage());
+  m.emplace_back("sim_time_s", c.sim_time_s);
+  if (!full) return m;
+
+  const analysis::TrialAnalysis a = analysis::AnalyzeTrial(c.data, OptionsOf(spec, settings));
+  switch (settings.metric) {
+    case MetricKind::kCoverage: break;
+    case MetricKind::kMisrecognition: {
+      size_t truth_boundary = 0, boundary_as_robot = 0, truth_robot = 0, robot_as_boundary = 0;
+      for (const analysis::RobotResult& r : a.robots) {
+        truth_boundary += r.events.truth_boundary;
+        boundary_as_robot += r.events.boundary_as_robot;
+        truth_robot += r.events.truth_robot;
+        robot_as_boundary += r.events.robot_as_boundary;
+      }
+      m.emplace_back("boundary_collisions", static_cast<double>(truth_boundary));
+      m.emplace_back("boundary_misrecognised", static_cast<double>(boundary_as_robot));
+      m.emplace_back("misrecognition_rate", Ratio(boundary_as_robot, truth_boundary));
+      m.emplace_back("robot_collisions", static_cast<double>(truth_robot));
+      m.emplace_back("robot_as_boundary", static_cast<double>(robot_as_boundary));
+      break;
+    }
+    case MetricKind::kSelfScale: {
+      double scale = 0, ex = 0, ey = 0, prod = 0, ate = 0;
+      size_t n = 0;
+      for (const analysis::RobotResult& r : a.robots) {
+        const analysis::RobotAlignment& al = r.alignment;
+        if (!al.scale || !al.extent_ratio_x || !al.extent_ratio_y || !al.ate_rmse_m) continue;
+        scale += *al.scale;
+        ex += *al.extent_ratio_x;
+        ey += *al.extent_ratio_y;
+        prod += *al.extent_ratio_x * *al.extent_ratio_y;
+        ate += *al.ate_rmse_m;
+        ++n;
+      }
+      auto mean = [&](double sum) -> std::optional<double> {
+        if (n == 0) return std::nullopt;
+        return sum / static_cast<double>(n);
+      };
+      m.emplace_back("robots", static_cast<double>(a.robots.size()));
+      m.emplace_back("aligned_robots", static_cast<double>(n));
+      m.emplace_back("scale", mean(scale));
+      m.emplace_back("extent_ratio_x", mean(ex));
+      m.emplace_back("extent_ratio_y", mean(ey));
+      m.emplace_back("extent_product", mean(prod));
+      m.emplace_back("ate_rmse_m", mean(ate));
+      break;
+    }
+    case MetricKind::kEscape: {
+      // The first escape episode that starts inside the dead end (x >= -r:
+      // the body touches the wedge, not the entry corridor's far end).
+      const double r = spec.controller.robot_radius_m;
+      std::optional<analysis::EscapeEpisode> first;
+      for (const analysis::RobotResult& rr : a.robots) {
+        for (const analysis::EscapeEpisode& e : rr.events.escapes) {
+          if (e.x_m >= -r && (!first || e.start_s < first->start_s)) first = e;
+        }
+      }
+      m.emplace_back("entered", first ? 1.0 : 0.0);
+      m.emplace_back("escaped", first && first->escape_s ? 1.0 : 0.0);
+      m.emplace_back("escape_s", first ? first->escape_s : std::nullopt);
+      m.emplace_back("contacts", first ? std::optional<double>(first->contacts) : std::nullopt);
+      break;
+    }
+  }
+  return m;
+}
+
+}  // namespace swarm::sweep
