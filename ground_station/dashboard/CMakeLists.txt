@@ -44,6 +44,7 @@ add_library(swarm_dashboard
   log_follower.cpp
   dashboard_server.cpp
   dashboard_command.cpp
+  dashboard_run_observer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
 )
 target_compile_options(swarm_dashboard PRIVATE ${SWARM_WARNINGS})

@@ -3,6 +3,8 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <sys/socket.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -147,6 +149,13 @@ void DashboardServer::Impl::Routes() {
   // and their event streams.
   http.new_task_queue = [] { return new httplib::ThreadPool(32); };
   http.set_keep_alive_timeout(2);
+  // httplib's default sets SO_REUSEPORT, which would let a second dashboard
+  // (or any process of this user) bind the same port and take half the
+  // requests. SO_REUSEADDR alone still allows a restart right after a stop.
+  http.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
   http.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
     if (req.method != "GET" && req.method != "HEAD") {
       SendError(res, 405, "the dashboard is read-only: " + req.method + " is not allowed");

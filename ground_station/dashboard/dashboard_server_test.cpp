@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ground_station/dashboard/dashboard_run_observer.h"
 #include "ground_station/dashboard/json_test_util.h"
 #include "ground_station/dashboard/synthetic_log.h"
 
@@ -202,6 +203,33 @@ TEST(DashboardServer, StartFailsClearly) {
   error.clear();
   EXPECT_EQ(DashboardServer::Start(options, &error), nullptr);
   EXPECT_NE(error.find("port"), std::string::npos) << error;
+}
+
+TEST(DashboardRunObserver, ServesTheTrialLogOnceItIsOpenedAndSurvivesABusyPort) {
+  SyntheticLogOptions o{.path = TempLog("observer")};
+  o.trial.robots = 1;
+  o.trial.duration_s = 2.0;
+  SyntheticLog log(o);
+  log.AdvanceTo(1.0);
+
+  DashboardRunObserver off({.enabled = false});
+  off.OnLogOpened(o.path, "");
+  EXPECT_EQ(off.server(), nullptr);
+
+  DashboardRunObserver on({.enabled = true, .port = 0});
+  on.OnLogOpened(o.path, "");
+  ASSERT_NE(on.server(), nullptr);
+  httplib::Client client("127.0.0.1", on.server()->port());
+  auto res = client.Get("/api/trial");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_TRUE(JsonParser::Parse(res->body)["live"].b);
+
+  // The same port again: the dashboard is skipped, the trial is not disturbed.
+  DashboardRunObserver busy({.enabled = true, .port = on.server()->port()});
+  EXPECT_NO_THROW(busy.OnLogOpened(o.path, ""));
+  EXPECT_EQ(busy.server(), nullptr);
+  on.OnTrialEnded("synthetic", "duration");
 }
 
 TEST(DashboardServer, StreamPushesUpdatesAsTheLogGrows) {
