@@ -45,7 +45,4 @@ inline const std::string& KeyOf(const wire::VirtualProximity& s) { return s.robo
 inline const std::string& KeyOf(const wire::BodySensors& s) { return s.robot_id; }
 inline const std::string& KeyOf(const wire::BodyCommand& s) { return s.robot_id; }
 
-// CLOCK_REALTIME now, ns since the epoch (SampleInfo::receive_ns).
-int64_t RealtimeNowNs();
-
 }  // namespace swarm::dds::detail

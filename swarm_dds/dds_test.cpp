@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/clock.h"
 #include "swarm_dds/dds_test_util.h"
 #include "swarm_dds/participant.h"
 
@@ -54,6 +55,12 @@ void ExpectDelivered(Participant& writer_side, Participant& reader_side, const T
   const std::vector<T> got = collector.samples();
   ASSERT_FALSE(got.empty()) << "nothing received";
   EXPECT_EQ(got.front(), sample);
+  // Both times are wall-clock ns on this host: within a minute of now.
+  const SampleInfo info = collector.infos().front();
+  const double now_ns = static_cast<double>(common::RealtimeNowNs());
+  EXPECT_NEAR(static_cast<double>(info.receive_ns), now_ns, 60e9);
+  EXPECT_NEAR(static_cast<double>(info.source_timestamp_ns), now_ns, 60e9);
+  EXPECT_LE(info.source_timestamp_ns, info.receive_ns + 1'000'000);
 }
 
 void ExpectEveryTypeDelivered(Vendor writer_vendor, Vendor reader_vendor, int domain) {

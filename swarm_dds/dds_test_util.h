@@ -159,9 +159,10 @@ class Collector {
  public:
   Collector(Participant& participant)
       : reader_(participant, ReaderCallbacks<T>{
-                                 [this](const T& s, const SampleInfo&) {
+                                 [this](const T& s, const SampleInfo& info) {
                                    std::lock_guard<std::mutex> lock(mutex_);
                                    samples_.push_back(s);
+                                   infos_.push_back(info);
                                    cv_.notify_all();
                                  },
                                  [this](const std::string& key) {
@@ -189,6 +190,10 @@ class Collector {
     std::lock_guard<std::mutex> lock(mutex_);
     return samples_;
   }
+  std::vector<SampleInfo> infos() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return infos_;
+  }
   std::vector<std::string> lost() {
     std::lock_guard<std::mutex> lock(mutex_);
     return lost_;
@@ -208,6 +213,7 @@ class Collector {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<T> samples_;
+  std::vector<SampleInfo> infos_;  // one per sample
   std::vector<std::string> lost_;
   std::vector<LivelinessChange> liveliness_;
   Reader<T> reader_;  // last: destroyed first, so callbacks never see dead members

@@ -1,7 +1,6 @@
 // Vendor selection: the only place that knows which backends were built.
 #include "swarm_dds/participant.h"
 
-#include <ctime>
 #include <stdexcept>
 #include <string>
 
@@ -45,13 +44,5 @@ std::unique_ptr<Participant> Participant::Create(const ParticipantOptions& optio
   }
   throw std::invalid_argument("ParticipantOptions.vendor is not a known vendor");
 }
-
-namespace detail {
-int64_t RealtimeNowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-}  // namespace detail
 
 }  // namespace swarm::dds

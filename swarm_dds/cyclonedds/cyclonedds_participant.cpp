@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/clock.h"
 #include "swarm_dds/backend.h"
 #include "swarm_dds/cyclonedds/convert.h"
 
@@ -141,7 +142,7 @@ class CycloneReader final : public RawReader {
           if (callbacks_.on_sample) {
             SampleInfo out;
             out.source_timestamp_ns = infos[i].source_timestamp;
-            out.receive_ns = RealtimeNowNs();
+            out.receive_ns = common::RealtimeNowNs();
             callbacks_.on_sample(&plain, out);
           }
         } else if (infos[i].instance_state != DDS_IST_ALIVE) {

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "common/clock.h"
 #include "swarm_dds/backend.h"
 #include "swarm_dds/fastdds/convert.h"
 
@@ -142,7 +143,7 @@ class FastReader final : public RawReader, private fdds::DataReaderListener {
         if (callbacks_.on_sample) {
           SampleInfo out;
           out.source_timestamp_ns = info.source_timestamp.to_ns();
-          out.receive_ns = RealtimeNowNs();
+          out.receive_ns = common::RealtimeNowNs();
           callbacks_.on_sample(&plain, out);
         }
       } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
