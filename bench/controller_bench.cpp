@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -116,6 +117,15 @@ int Rss(const std::string& exe, const std::string& vendor, int domain, const std
   o.name = "controller_bench";
   auto participant = swarm::dds::Participant::Create(o);
   swarm::dds::Writer<swarm::wire::TrialCommand> trial(*participant);
+  std::atomic<uint64_t> telemetry{0}, last_tick{0};
+  std::atomic<uint32_t> overruns{0};
+  swarm::dds::ReaderCallbacks<swarm::wire::Telemetry> cb;
+  cb.on_sample = [&](const swarm::wire::Telemetry& t, const swarm::dds::SampleInfo&) {
+    ++telemetry;
+    last_tick = t.tick;
+    overruns = t.overruns;
+  };
+  swarm::dds::Reader<swarm::wire::Telemetry> reader(*participant, cb);
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const long idle_rss = StatusKb(pid, "VmRSS");
   swarm::wire::TrialCommand start;
@@ -130,8 +140,11 @@ int Rss(const std::string& exe, const std::string& vendor, int domain, const std
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
-  std::printf("case=agent_rss vendor=%s idle_vmrss_kb=%ld running_vmrss_kb=%ld vmhwm_kb=%ld exit=%d\n", vendor.c_str(),
-              idle_rss, run_rss, hwm, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  std::printf(
+      "case=agent_rss vendor=%s idle_vmrss_kb=%ld running_vmrss_kb=%ld vmhwm_kb=%ld telemetry_received=%llu "
+      "last_tick=%llu overruns=%u exit=%d\n",
+      vendor.c_str(), idle_rss, run_rss, hwm, static_cast<unsigned long long>(telemetry.load()),
+      static_cast<unsigned long long>(last_tick.load()), overruns.load(), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   return 0;
 }
 
