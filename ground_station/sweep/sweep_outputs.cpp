@@ -70,10 +70,19 @@ std::vector<PointRows> GroupRows(const SweepSpec& sweep, const ResultsTable& res
   return out;
 }
 
-std::vector<std::optional<double>> Column(const PointRows& pr, int index) {
+// One metric over the point's trials. `skip` (>= 0): the index of a 0/1
+// column; rows where it is 0 are left out (escape: never reached the dead end).
+std::vector<std::optional<double>> Column(const PointRows& pr, int index, int skip = -1) {
   std::vector<std::optional<double>> v;
-  for (const ResultRow* r : pr.rows) v.push_back(index >= 0 ? r->metrics[static_cast<size_t>(index)] : std::nullopt);
+  for (const ResultRow* r : pr.rows) {
+    if (skip >= 0 && r->metrics[static_cast<size_t>(skip)].value_or(0.0) == 0.0) continue;
+    v.push_back(index >= 0 ? r->metrics[static_cast<size_t>(index)] : std::nullopt);
+  }
   return v;
+}
+
+int SkipColumn(const SweepSpec& sweep, const ResultsTable& results) {
+  return sweep.metric == MetricKind::kEscape ? results.MetricIndex("entered") : -1;
 }
 
 std::string CapText(double cap_s, const MainMetric& m) {
@@ -118,7 +127,7 @@ std::string MarkdownTable(const SweepSpec& sweep, const ResultsTable& results) {
     md << " " << pr.rows.size() << " |";
     for (size_t k = 0; k < metrics.size(); ++k) {
       const MainMetric& m = metrics[k];
-      const Summary s = Summarize(Column(pr, results.MetricIndex(m.column)), m.censorable);
+      const Summary s = Summarize(Column(pr, results.MetricIndex(m.column), SkipColumn(sweep, results)), m.censorable);
       if (k == 0 && m.censorable) md << " " << s.censored << " of " << s.n << " |";
       md << " " << FormatSummary(s, m.digits, CapText(pr.cap_s, m), m.scale);
       if (s.missing > 0) md << " (" << s.missing << " undefined)";
@@ -146,6 +155,10 @@ std::string MarkdownTable(const SweepSpec& sweep, const ResultsTable& results) {
        << ": a censored trial ended at its duration cap before the event; it is ranked above every observed "
           "value, so a median or quartile is exact when it falls among the observed values and reads \"> cap\" "
           "otherwise (never dropped).\n";
+  }
+  if (sweep.metric == MetricKind::kEscape) {
+    md << "Trials without a contact inside the dead end (entered = 0 in results.csv) are left out of the escape "
+          "columns; `reps` counts every trial.\n";
   }
   if (sweep.metric == MetricKind::kCoverage && sweep.coverage_inset_m > 0) {
     char buf[200];
@@ -182,6 +195,7 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
     std::optional<Quantile> lo, med, hi;
     double cap;
     std::optional<double> thesis;
+    std::string thesis_text;  // a non-numeric thesis entry ("NA")
   };
   std::map<std::string, std::vector<Pt>> series;  // by the other params' label
   std::vector<std::string> order;
@@ -189,14 +203,21 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
   for (const PointRows& pr : groups) {
     std::string label;
     for (size_t k = 1; k < sweep.params.size(); ++k) {
-      label += (label.empty() ? "" : ", ") + sweep.params[k].key + " = " + pr.values[k];
+      // The key's last part keeps the legend short ("memory_time_min = 2").
+      const std::string& key = sweep.params[k].key;
+      label += (label.empty() ? "" : ", ") + key.substr(key.rfind('.') + 1) + " = " + pr.values[k];
     }
     if (label.empty()) label = "ours";
     if (!series.count(label)) order.push_back(label);
-    const Summary s = Summarize(Column(pr, results.MetricIndex(m.column)), m.censorable);
+    const Summary s = Summarize(Column(pr, results.MetricIndex(m.column), SkipColumn(sweep, results)), m.censorable);
     Pt p{xs[pr.point.index[0]], s.q1, s.median, s.q3, pr.cap_s * m.scale, std::nullopt};
     double t = 0;
-    if (Numeric(ThesisAt(sweep, pr.values), &t)) p.thesis = t;  // in display units, as the table shows it
+    const std::string thesis_text = ThesisAt(sweep, pr.values);
+    if (Numeric(thesis_text, &t)) {
+      p.thesis = t;  // in display units, as the table shows it
+    } else {
+      p.thesis_text = thesis_text;
+    }
     for (const auto& q : {s.q1, s.median, s.q3}) {
       if (q && !q->censored) y_max = std::max(y_max, q->value * m.scale);
     }
@@ -208,10 +229,10 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
   if (!(y_max > 0)) y_max = 1.0;
   const double x_lo = *std::min_element(xs.begin(), xs.end()), x_hi = *std::max_element(xs.begin(), xs.end());
   const double pad = x_hi > x_lo ? 0.08 * (x_hi - x_lo) : 0.5;
-  cv::Mat img = report::Canvas(900, 560);
+  cv::Mat img = report::Canvas(1000, 560);
   Axes ax(img, cv::Rect(90, 50, 560, 440), Range{x_lo - pad, x_hi + pad}, Range{0.0, y_max * 1.1});
   ax.set_x_tick_labels(numeric);
-  ax.DrawFrame(xp.key, m.label, std::string(MetricName(sweep.metric)) + ": median and IQR over reps" +
+  ax.DrawFrame(xp.key, m.label, sweep.base.name + ": median and IQR over reps" +
                                     (sweep.thesis.empty() ? "" : "; crosses: thesis"));
   if (!numeric) {
     for (size_t i = 0; i < xp.values.size(); ++i) ax.Label(xs[i], 0.0, xp.values[i], report::colors::kBlack, {-12, 18});
@@ -229,11 +250,12 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
       auto val = [&](const std::optional<Quantile>& q) { return q->censored ? p.cap : q->value * m.scale; };
       if (!p.med) continue;
       const double x = p.x + off;
-      ax.Polyline({{x, val(p.lo)}, {x, val(p.hi)}}, c, 1);
+      ax.Polyline({{x, val(p.lo)}, {x, val(p.hi)}}, c, 2);
       ax.Dot(x, val(p.med), 5, c, !p.med->censored);
       if (p.med->censored) ax.Label(x, val(p.med), "censored", c);
       line.emplace_back(x, val(p.med));
       if (p.thesis) ax.Cross(p.x, *p.thesis, 6, c, 2);
+      if (!p.thesis_text.empty()) ax.Label(p.x, y_max * 1.05, "thesis: " + p.thesis_text, c, {-30, 0});
     }
     ax.Polyline(line, c, 2);
     legend.emplace_back(order[k], c);
