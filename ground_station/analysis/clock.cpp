@@ -68,13 +68,26 @@ TrialClock TrialClock::Estimate(const TrialData& data, const ClockOptions& optio
   }
 
   std::map<std::string, Stamps> robots, subjects;
-  for (const OdomSample& s : data.odom) robots[s.robot_id].Add(s.t_ns, s.recv_ns);
+  // Log rows come in runs of one source: look the map up only when it changes.
+  auto add = [](std::map<std::string, Stamps>& m, const std::string& key, const std::string*& last_key,
+                Stamps*& last, int64_t t_ns, int64_t recv_ns) {
+    if (!last_key || key != *last_key) {
+      last = &m[key];
+      last_key = &key;
+    }
+    last->Add(t_ns, recv_ns);
+  };
+  const std::string* last_key = nullptr;
+  Stamps* last = nullptr;
+  for (const OdomSample& s : data.odom) add(robots, s.robot_id, last_key, last, s.t_ns, s.recv_ns);
+  last_key = nullptr;
   for (const EventSample& e : data.events) {
     // AGENT_LOST rows are written by the ground station on its own clock.
     if (e.kind == wire::EventKind::kAgentLost) continue;
-    robots[e.robot_id].Add(e.t_ns, e.recv_ns);
+    add(robots, e.robot_id, last_key, last, e.t_ns, e.recv_ns);
   }
-  for (const TruthSample& s : data.truth) subjects[s.subject].Add(s.t_ns, s.recv_ns);
+  last_key = nullptr;
+  for (const TruthSample& s : data.truth) add(subjects, s.subject, last_key, last, s.t_ns, s.recv_ns);
 
   for (auto& [id, st] : robots) clock.robots_[id] = st.Finish("robot:" + id, options.offset_quantile);
   for (auto& [id, st] : subjects) clock.subjects_[id] = st.Finish("mocap:" + id, options.offset_quantile);
