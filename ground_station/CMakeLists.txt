@@ -56,7 +56,7 @@ target_link_libraries(swarm_orchestrator PUBLIC swarm_recorder swarm_analysis sw
 
 add_executable(swarm-gs cli/swarm_gs_main.cpp)
 target_compile_options(swarm-gs PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common)
+target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common swarm_dashboard)  # + dashboard (issue 7)
 
 # --- tests ---------------------------------------------------------------------
 # DDS tests use domains 80-99, one per test.
@@ -72,6 +72,7 @@ swarm_add_test(ground_station_test
     orchestrator/sim_process_test.cpp
     orchestrator/trial_runner_test.cpp
     cli/json_lines_test.cpp
+    cli/swarm_gs_test.cpp
   LIBS swarm_spec swarm_log swarm_recorder swarm_orchestrator swarm_common
   LABELS ground_station
 )
@@ -81,6 +82,11 @@ if(TARGET ground_station_test)
     SWARM_GS_EXE="$<TARGET_FILE:swarm-gs>"
     SWARM_FAKE_AGENTS_EXE="$<TARGET_FILE:gs_fake_agents>")
   add_dependencies(ground_station_test swarm-gs gs_fake_agents)
+  if(TARGET sim_agents)
+    # End-to-end with the real simulator when it is part of the build.
+    target_compile_definitions(ground_station_test PRIVATE SWARM_SIM_AGENTS_EXE="$<TARGET_FILE:sim_agents>")
+    add_dependencies(ground_station_test sim_agents)
+  endif()
   # A scripted stand-in for sim_agents (real DDS, fake world) for the
   # orchestration tests.
   add_executable(gs_fake_agents orchestrator/fake_agents_main.cpp)

@@ -5,6 +5,7 @@
 //   swarm-gs echo TOPIC     samples of one topic as JSON lines
 //   swarm-gs record         record a trial started elsewhere into a log
 //   swarm-gs report LOG     analysis and report of a finished or growing log
+//   swarm-gs sweep SPEC     parameter sweeps in batch mode (ground_station/sweep)
 //
 // Exit codes: orchestrator/trial_runner.h (ExitCode) and README.md.
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -23,6 +25,8 @@
 #include "common/dds_cli.h"
 #include "common/logging.h"
 #include "common/signals.h"
+#include "ground_station/dashboard/dashboard_command.h"
+#include "ground_station/dashboard/dashboard_run_observer.h"
 #include "ground_station/cli/json_lines.h"
 #include "ground_station/log/log_writer.h"
 #include "ground_station/log/sqlite_db.h"
@@ -32,6 +36,7 @@
 #include "ground_station/recorder/recorder.h"
 #include "ground_station/spec/controller_params_io.h"
 #include "ground_station/spec/spec_loader.h"
+#include "ground_station/sweep/sweep_command.h"
 #include "swarm_dds/participant.h"
 
 namespace {
@@ -86,6 +91,7 @@ struct RunArgs {
   bool no_report = false;
   bool no_figures = false;
   bool check = false;
+  dashboard::RunDashboardOptions dashboard;  // the live dashboard beside the trial (issue 7)
 };
 
 int Run(const CLI::App& sub, RunArgs& a) {
@@ -111,8 +117,9 @@ int Run(const CLI::App& sub, RunArgs& a) {
   options.log_level = a.dds.log_level;
   options.report = !a.no_report;
   options.figures = !a.no_figures;
-  // The dashboard (issue 7) attaches here as a RunObserver (last argument).
-  const orchestrator::RunResult r = orchestrator::RunTrial(options, [] { return common::StopRequested(); });
+  // The live dashboard (issue 7): served from the log while it is recorded.
+  dashboard::DashboardRunObserver dashboard(a.dashboard);
+  const orchestrator::RunResult r = orchestrator::RunTrial(options, [] { return common::StopRequested(); }, &dashboard);
   return r.exit_code;
 }
 
@@ -210,6 +217,7 @@ int Echo(EchoArgs& a) {
 struct RecordArgs {
   common::DdsCliOptions dds;
   std::string out;
+  std::string spec_path;  // optional: arena and slots for the report
   std::string trial_id;  // only this trial's START/STOP end the recording; empty: the first seen
   double duration_s = 0;
   bool until_stop = true;
@@ -220,6 +228,15 @@ int Record(RecordArgs& a) {
   if (fs::exists(path)) {
     std::cerr << "swarm-gs record: '" << path << "' already exists (one log per trial)\n";
     return orchestrator::kExitError;
+  }
+  std::optional<spec::TrialSpec> given;
+  if (!a.spec_path.empty()) {
+    try {
+      given = spec::LoadTrialSpec(a.spec_path);
+    } catch (const spec::SpecError& e) {
+      std::cerr << "swarm-gs record: invalid spec: " << e.what() << "\n";
+      return orchestrator::kExitBadSpec;
+    }
   }
   log::LogWriter writer({path});
   auto participant = Join(a.dds);
@@ -233,8 +250,9 @@ int Record(RecordArgs& a) {
     if (trial.empty()) trial = c.trial_id;
     if (c.trial_id != trial) return;
     if (!trial_written) {
-      // What the command tells about the trial; no spec, no arena.
-      log::TrialInfo info;
+      // What the command tells about the trial, plus the spec's arena and
+      // slots when given (without them the report has no arena).
+      log::TrialInfo info = given ? log::TrialInfoFromSpec(*given, c.trial_id) : log::TrialInfo{};
       info.trial_id = c.trial_id;
       info.params = c.params;
       info.seed = c.seed;
@@ -242,7 +260,11 @@ int Record(RecordArgs& a) {
       info.domain_id = a.dds.domain;
       info.duration_s = c.duration_s;
       writer.WriteTrial(info, i.receive_ns);
-      for (const std::string& id : c.robot_ids) writer.WriteSlot(id, spec::SlotMode::kAuto, id);
+      if (given) {
+        for (const spec::RobotSlot& slot : given->robots) writer.WriteSlot(slot.id, slot.mode, slot.mocap_subject);
+      } else {
+        for (const std::string& id : c.robot_ids) writer.WriteSlot(id, spec::SlotMode::kAuto, id);
+      }
       trial_written = true;
     }
     if (c.action == wire::TrialAction::kStart) writer.MarkStart(i.receive_ns);
@@ -313,6 +335,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-report", run.no_report, "do not write the report at the end");
   run_cmd->add_flag("--no-figures", run.no_figures, "report without PNG figures");
   run_cmd->add_flag("--check", run.check, "only validate the spec and exit");
+  dashboard::AddRunDashboardOptions(*run_cmd, run.dashboard);
 
   AgentsArgs agents;
   CLI::App* agents_cmd = app.add_subcommand("agents", "List the agents on the wire: id, kind, vendor, state, last seen");
@@ -335,6 +358,8 @@ int main(int argc, char** argv) {
   CLI::App* record_cmd = app.add_subcommand("record", "Record every topic of a trial started elsewhere into a log");
   common::AddDdsCliOptions(*record_cmd, record.dds);
   record_cmd->add_option("-o,--out", record.out, "log file (default runs/record-<UTC time>/log.db)");
+  record_cmd->add_option("--spec", record.spec_path, "the trial's spec: arena and slots for the report")
+      ->check(CLI::ExistingFile);
   record_cmd->add_option("--trial", record.trial_id, "trial id to follow (default: the first seen)");
   record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (0 = no limit)")->check(CLI::NonNegativeNumber);
   record_cmd->add_flag("!--no-stop", record.until_stop, "keep recording after the trial's STOP (until Ctrl-C)");
@@ -345,6 +370,9 @@ int main(int argc, char** argv) {
   report_cmd->add_option("-o,--out", rep.out, "report directory (default: the log's directory)");
   report_cmd->add_flag("--no-figures", rep.no_figures, "skip the PNG figures");
   common::AddLogLevelOption(*report_cmd, rep.log_level);
+
+  const auto sweep_cmd = sweep::AddSweepCommand(app);  // experiments (ground_station/sweep)
+  const auto dashboard_cmd = dashboard::AddDashboardCommand(app);  // ground_station/dashboard
 
   try {
     app.parse(argc, argv);
@@ -373,6 +401,11 @@ int main(int argc, char** argv) {
     if (*report_cmd) {
       common::SetupLogging("swarm-gs", rep.log_level);
       return Report(rep);
+    }
+    if (sweep_cmd->parsed()) return sweep_cmd->Run();
+    if (dashboard_cmd->parsed()) {
+      common::SetupLogging("swarm-gs", "info");
+      return dashboard_cmd->Run([] { return common::StopRequested(); });
     }
   } catch (const std::exception& e) {
     std::cerr << "swarm-gs: " << e.what() << "\n";

@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
   app.add_option("--spec", spec_path)->required();
   app.add_option("--robots", robots_csv)->required();
   app.add_option("--trial", trial_hint);
+  std::string speed_arg;
+  app.add_option("--speed", speed_arg, "factor or 'max' (default: the spec's)");
   app.add_option("--kind", kind)->check(CLI::IsMember({"sim", "real"}));
   app.add_option("--host", host);
   app.add_option("--odom-scale", odom_scale);
@@ -86,7 +88,8 @@ int main(int argc, char** argv) {
   common::InstallStopSignals();
 
   const spec::TrialSpec spec = spec::LoadTrialSpec(spec_path);
-  const double speed = spec.sim.speed > 0 ? spec.sim.speed : 100.0;
+  double speed = spec.sim.speed > 0 ? spec.sim.speed : 100.0;
+  if (!speed_arg.empty()) speed = speed_arg == "max" ? 100.0 : std::stod(speed_arg);
   std::vector<Robot> robots;
   {
     std::stringstream ss(robots_csv);

@@ -102,11 +102,17 @@ void StoreResults(log::LogWriter& writer, const analysis::TrialAnalysis& a) {
 }  // namespace
 
 std::vector<std::string> SimAgentsArgs(const std::string& spec_file, const std::vector<std::string>& robot_ids,
-                                       const std::string& trial_id, const std::string& vendor, int domain,
+                                       const std::string& speed, const std::string& vendor, int domain,
                                        const std::string& dds_config, const std::string& log_level) {
-  std::vector<std::string> args = {"--spec",   spec_file, "--robots", Join(robot_ids), "--trial", trial_id,
-                                   "--dds",    vendor,    "--domain", std::to_string(domain),
-                                   "--log-level", log_level};
+  std::vector<std::string> args = {"--spec", spec_file, "--robots", Join(robot_ids)};
+  if (!speed.empty()) {
+    args.push_back("--speed");
+    args.push_back(speed);
+  }
+  for (const std::string& a : {std::string("--dds"), vendor, std::string("--domain"), std::to_string(domain),
+                               std::string("--log-level"), log_level}) {
+    args.push_back(a);
+  }
   if (!dds_config.empty()) {
     args.push_back("--dds-config");
     args.push_back(dds_config);
@@ -247,8 +253,15 @@ RunResult RunTrial(const RunOptions& options, const std::function<bool()>& stop_
   if (!plan.sim_ids.empty()) {
     SimProcessOptions so;
     so.executable = options.sim_agents_exe;
-    so.args = SimAgentsArgs((fs::path(result.run_dir) / "spec.yaml").string(), plan.sim_ids, result.trial_id,
-                            spec.dds.vendor, spec.dds.domain, options.dds_config, options.log_level);
+    // With real robots in the trial the world must run in real time.
+    std::string speed;
+    if (!plan.agent_ids.empty() && spec.sim.speed != 1.0) {
+      spdlog::warn("mixed trial (agents {}): the sim runs at speed 1, not the spec's {}", Join(plan.agent_ids),
+                   spec.sim.speed > 0 ? spec::JsonNumber(spec.sim.speed) : std::string("max"));
+      speed = "1";
+    }
+    so.args = SimAgentsArgs((fs::path(result.run_dir) / "spec.yaml").string(), plan.sim_ids, speed, spec.dds.vendor,
+                            spec.dds.domain, options.dds_config, options.log_level);
     so.output_file = (fs::path(result.run_dir) / "sim_agents.log").string();
     spdlog::info("starting {}", CommandLine(so));
     try {

@@ -74,8 +74,10 @@ RunResult RunTrial(const RunOptions& options, const std::function<bool()>& stop_
                    RunObserver* observer = nullptr);
 
 // The sim_agents command line for `robot_ids` (one place to adapt to its CLI).
+// sim_agents/README.md "DDS mode": --spec --robots [--speed] --dds --domain
+// [--dds-config] --log-level. `speed` empty: the spec's sim.speed.
 std::vector<std::string> SimAgentsArgs(const std::string& spec_file, const std::vector<std::string>& robot_ids,
-                                       const std::string& trial_id, const std::string& vendor, int domain,
+                                       const std::string& speed, const std::string& vendor, int domain,
                                        const std::string& dds_config, const std::string& log_level);
 
 }  // namespace swarm::orchestrator

@@ -116,6 +116,41 @@ void ExpectCompleteSimTrial(const std::string& vendor, int domain) {
 TEST(TrialRunner, SimTrialEndToEndFastDds) { ExpectCompleteSimTrial("fastdds", 80); }
 TEST(TrialRunner, SimTrialEndToEndCycloneDds) { ExpectCompleteSimTrial("cyclonedds", 81); }
 
+#ifdef SWARM_SIM_AGENTS_EXE
+// The real simulator standing in for two robots, both vendors: a short trial
+// at full speed, recorded and reported.
+void ExpectRealSimAgentsTrial(const std::string& vendor, int domain) {
+  const std::string spec_text =
+      "trial: sim\n"
+      "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
+      "robots:\n  - {id: e1, mode: auto}\n  - {id: e2, mode: sim}\n"
+      "stop: {duration_s: 60}\n"
+      "sim: {speed: max, seed: 5}\n"
+      "dds: {vendor: " + vendor + ", domain: " + std::to_string(domain) + "}\n"
+      "discovery_timeout_s: 0.5\n";
+  TrialFixture run("realsim_" + vendor, spec_text);
+  run.options.sim_agents_exe = SWARM_SIM_AGENTS_EXE;
+  const RunResult r = run.Go();
+  ASSERT_EQ(r.exit_code, kExitOk) << r.message << "\n" << Slurp(fs::path(r.run_dir) / "sim_agents.log");
+  EXPECT_TRUE(r.stop_reason == "duration" || r.stop_reason == "finished") << r.stop_reason;
+  log::LogReader reader(r.log_path);
+  EXPECT_GT(reader.Count("telemetry"), 100);
+  EXPECT_GT(reader.Count("mocap"), 1000);
+  EXPECT_EQ(reader.Count("commands"), 3);
+  const auto agents = reader.Agents();
+  ASSERT_EQ(agents.size(), 2u);
+  for (const auto& a : agents) EXPECT_EQ(a.info.kind, wire::AgentKind::kSim);
+  EXPECT_TRUE(fs::exists(fs::path(r.run_dir) / "summary.json"));
+  log::Database db(r.log_path, log::Database::Mode::kReadOnly);
+  log::Statement q = db.Prepare("SELECT COUNT(*) FROM alignment WHERE source='report' AND scale IS NOT NULL");
+  ASSERT_TRUE(q.Step());
+  EXPECT_EQ(q.ColumnInt(0), 2);
+}
+
+TEST(TrialRunner, RealSimAgentsFastDds) { ExpectRealSimAgentsTrial("fastdds", 88); }
+TEST(TrialRunner, RealSimAgentsCycloneDds) { ExpectRealSimAgentsTrial("cyclonedds", 89); }
+#endif
+
 TEST(TrialRunner, MissingRealSlotIsRefused) {
   TrialFixture run("refuse_real", SpecText("fastdds", 82, "  - {id: r1, mode: real}\n", "{duration_s: 10}", 0.5));
   const RunResult r = run.Go();
