@@ -153,7 +153,8 @@ spec::TrialSpec BuildTrialSpec(const SweepSpec& sweep, const GridPoint& point, u
     const SweepParam& p = sweep.params[k];
     const std::string err = SetKey(root, p.key, p.nodes[point.index[k]]);
     if (!err.empty()) {
-      throw spec::SpecError(sweep.source_path, p.value_lines[point.index[k]], 1, "sweep.grid." + p.key, err);
+      throw spec::SpecError(sweep.source_path, p.value_lines[point.index[k]], p.value_columns[point.index[k]],
+                            "sweep.grid." + p.key, err);
     }
   }
   if (!root["sim"] || root["sim"].IsNull()) root["sim"] = YAML::Node(YAML::NodeType::Map);
@@ -163,15 +164,14 @@ spec::TrialSpec BuildTrialSpec(const SweepSpec& sweep, const GridPoint& point, u
   } catch (const spec::SpecError& e) {
     // Point at the swept value the trial loader rejected, else at the first
     // swept value of this point: the base alone was valid, so the point is the cause.
-    int line = sweep.params.empty() ? 1 : sweep.params[0].value_lines[point.index[0]];
-    std::string key = sweep.params.empty() ? "sweep" : "sweep.grid." + sweep.params[0].key;
+    size_t at = 0;
     for (size_t k = 0; k < sweep.params.size(); ++k) {
-      if (e.key() == sweep.params[k].key || e.key().rfind(sweep.params[k].key + ".", 0) == 0) {
-        line = sweep.params[k].value_lines[point.index[k]];
-        key = "sweep.grid." + sweep.params[k].key;
-      }
+      if (e.key() == sweep.params[k].key || e.key().rfind(sweep.params[k].key + ".", 0) == 0) at = k;
     }
-    throw spec::SpecError(sweep.source_path, line, 1, key,
+    if (sweep.params.empty()) throw;
+    const SweepParam& p = sweep.params[at];
+    throw spec::SpecError(sweep.source_path, p.value_lines[point.index[at]], p.value_columns[point.index[at]],
+                          "sweep.grid." + p.key,
                           "at " + point.Label(sweep.params) + ": " + (e.key().empty() ? "" : e.key() + ": ") + e.message());
   }
 }
@@ -237,6 +237,7 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
         p.values.push_back(v);
         p.nodes.push_back(YAML::Clone(values[i]));
         p.value_lines.push_back(LineOf(values[i]));
+        p.value_columns.push_back(ColumnOf(values[i]));
       }
       out.params.push_back(std::move(p));
     }

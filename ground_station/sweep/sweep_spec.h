@@ -47,6 +47,7 @@ struct SweepParam {
   std::vector<YAML::Node> nodes;    // the value nodes (type and tag kept)
   int line = 0;                     // 1-based line of the key in the sweep file
   std::vector<int> value_lines;     // 1-based line of each value
+  std::vector<int> value_columns;   // 1-based column of each value
 };
 
 // One point of the grid: the value index of every SweepParam, in spec order.
