@@ -1,5 +1,7 @@
 #include "ground_station/dashboard/log_follower.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -16,7 +18,8 @@ using testing::Json;
 using testing::JsonParser;
 
 std::string TempLog(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "dashboard_follower_test";
+  // One directory per process: ctest runs each test as its own process, in parallel.
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("dashboard_follower_test." + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const auto path = dir / (name + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
