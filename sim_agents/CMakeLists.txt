@@ -41,6 +41,25 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/ground_station/analysis/CMakeLists.txt)
   list(APPEND SIM_AGENTS_TEST_LIBS swarm_sim_selfscale)
 endif()
 
+# DDS mode: SimNode (swarm_sim_dds) and the sim_agents executable. The spec
+# loader is the ground station's (swarm_spec, defined in ground_station/).
+if(TARGET swarm_dds AND TARGET swarm_common)
+  add_library(swarm_sim_dds STATIC dds_node.cpp)
+  target_compile_options(swarm_sim_dds PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(swarm_sim_dds PUBLIC swarm_sim swarm_dds PRIVATE spdlog::spdlog)
+
+  add_executable(sim_agents sim_agents_main.cpp)
+  target_compile_options(sim_agents PRIVATE ${SWARM_WARNINGS})
+  target_link_libraries(sim_agents PRIVATE swarm_sim_dds swarm_spec swarm_common CLI11::CLI11 spdlog::spdlog)
+
+  # DDS tests: domains 60-79.
+  list(APPEND SIM_AGENTS_TEST_SOURCES dds_node_test.cpp)
+  list(APPEND SIM_AGENTS_TEST_LIBS swarm_sim_dds swarm_spec)
+  if(TARGET robot_agent)
+    list(APPEND SIM_AGENTS_TEST_SOURCES remote_body_test.cpp)
+  endif()
+endif()
+
 # Only the test files present (the folder is being filled in).
 set(_present "")
 foreach(_f ${SIM_AGENTS_TEST_SOURCES})
@@ -50,5 +69,13 @@ foreach(_f ${SIM_AGENTS_TEST_SOURCES})
 endforeach()
 if(_present)
   swarm_add_test(sim_agents_test SOURCES ${_present} LIBS ${SIM_AGENTS_TEST_LIBS})
+endif()
+if(TARGET sim_agents_test AND TARGET sim_agents)
+  target_compile_definitions(sim_agents_test PRIVATE SIM_AGENTS_EXE="$<TARGET_FILE:sim_agents>")
+  add_dependencies(sim_agents_test sim_agents)
+endif()
+if(TARGET sim_agents_test AND TARGET robot_agent)
+  target_compile_definitions(sim_agents_test PRIVATE ROBOT_AGENT_EXE="$<TARGET_FILE:robot_agent>")
+  add_dependencies(sim_agents_test robot_agent)
 endif()
 

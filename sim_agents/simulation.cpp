@@ -173,11 +173,6 @@ void Simulation::Tick() {
   World& w = *world_;
   const uint64_t tick = w.tick();
   const int64_t t_ns = static_cast<int64_t>(tick) * kTickNs;
-  if (duration_s_ > 0.0 && static_cast<double>(t_ns) >= duration_s_ * 1e9) {
-    // The agents end the trial themselves at duration_s; so does the world.
-    running_ = false;
-    return;
-  }
   EmitMocap();
   const size_t n = w.size();
   for (size_t i = 0; i < n; ++i) {
@@ -210,6 +205,16 @@ void Simulation::Tick() {
     }
   }
   w.Step(commands_);
+  // The agents end the trial themselves at duration_s (AgentCore, on the
+  // tick with t >= duration_s, as on a real robot); so does the world.
+  if (duration_s_ > 0.0 && static_cast<double>(t_ns) >= duration_s_ * 1e9) running_ = false;
+}
+
+void Simulation::Shutdown() {
+  for (auto& a : agents_) {
+    if (a) a->Shutdown(world_->t_ns());
+  }
+  running_ = false;
 }
 
 wire::TrialCommand BatchCommand(const SimSpec& spec, wire::TrialAction action) {

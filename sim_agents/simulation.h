@@ -79,6 +79,8 @@ class Simulation {
   bool running() const { return running_; }
   // One 10 ms tick (no-op unless running()).
   void Tick();
+  // The process is going away: every running agent ends its trial ("signal").
+  void Shutdown();
 
   World& world() { return *world_; }
   const World& world() const { return *world_; }

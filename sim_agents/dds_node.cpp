@@ -1,0 +1,172 @@
+#include "sim_agents/dds_node.h"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "common/clock.h"
+
+namespace swarm::sim {
+
+namespace {
+SimIdentity Identity(const dds::Participant& p, const SimNodeOptions& o) {
+  SimIdentity id;
+  id.dds_vendor = std::string(dds::VendorName(p.vendor()));
+  id.host = o.host;
+  return id;
+}
+}  // namespace
+
+SimNode::SimNode(dds::Participant& participant, const SimSpec& spec, const SimNodeOptions& options)
+    : options_(options),
+      sim_(spec, Identity(participant, options), this, this),
+      status_(participant),
+      telemetry_(participant),
+      events_(participant),
+      mocap_(participant),
+      virtual_ir_(participant),
+      body_sensors_(participant) {
+  for (size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& r = spec.robots[i];
+    if (r.body == BodyKind::kReal) real_by_subject_[r.mocap_subject.empty() ? r.id : r.mocap_subject] = i;
+    if (r.body == BodyKind::kRemote) remote_by_id_[r.id] = i;
+  }
+  dds::ReaderCallbacks<wire::TrialCommand> trial_cb;
+  trial_cb.on_sample = [this](const wire::TrialCommand& c, const dds::SampleInfo&) {
+    trial_commands_.Post(c);
+    if (c.action == wire::TrialAction::kStop || c.action == wire::TrialAction::kAbort) {
+      {
+        std::lock_guard lock(mutex_);
+        stop_pending_ = true;
+      }
+      commands_cv_.notify_all();
+    }
+  };
+  trial_reader_ = std::make_unique<dds::Reader<wire::TrialCommand>>(participant, std::move(trial_cb));
+  if (!real_by_subject_.empty()) {
+    dds::ReaderCallbacks<wire::MocapPose> cb;
+    cb.on_sample = [this](const wire::MocapPose& m, const dds::SampleInfo&) { OnMocapSample(m); };
+    mocap_reader_ = std::make_unique<dds::Reader<wire::MocapPose>>(participant, std::move(cb));
+  }
+  if (!remote_by_id_.empty()) {
+    dds::ReaderCallbacks<wire::BodyCommand> cb;
+    cb.on_sample = [this](const wire::BodyCommand& c, const dds::SampleInfo&) { OnBodyCommand(c); };
+    body_command_reader_ = std::make_unique<dds::Reader<wire::BodyCommand>>(participant, std::move(cb));
+  }
+}
+
+SimNode::~SimNode() {
+  body_command_reader_.reset();
+  mocap_reader_.reset();
+  trial_reader_.reset();
+}
+
+void SimNode::OnStatus(const wire::AgentStatus& s) { Write(status_, s); }
+void SimNode::OnTelemetry(const wire::Telemetry& t) { Write(telemetry_, t); }
+void SimNode::OnEvent(const wire::RobotEvent& e) { Write(events_, e); }
+void SimNode::OnMocap(const wire::MocapPose& m) { Write(mocap_, m); }
+void SimNode::OnVirtualIr(const wire::VirtualProximity& v) { Write(virtual_ir_, v); }
+
+void SimNode::OnMocapSample(const wire::MocapPose& m) {
+  const auto it = real_by_subject_.find(m.subject);
+  if (it == real_by_subject_.end() || m.occluded) return;  // ours, or no valid pose
+  const double yaw = std::atan2(2.0 * (m.qw * m.qz + m.qx * m.qy), 1.0 - 2.0 * (m.qy * m.qy + m.qz * m.qz));
+  std::lock_guard lock(mutex_);
+  real_poses_[it->second] = {m.x_m, m.y_m, yaw};
+}
+
+void SimNode::ApplyRealPoses() {
+  std::map<size_t, wire::Pose2D> poses;
+  {
+    std::lock_guard lock(mutex_);
+    poses = real_poses_;
+  }
+  for (const auto& [i, pose] : poses) sim_.world().SetExternalPose(i, pose);
+}
+
+void SimNode::OnBodyCommand(const wire::BodyCommand& c) {
+  const auto it = remote_by_id_.find(c.robot_id);
+  if (it == remote_by_id_.end()) return;
+  {
+    std::lock_guard lock(mutex_);
+    if (c.tick != expected_tick_) return;  // late answer to an earlier tick, or another world's
+    controller::WheelCommand w;
+    w.left_m_s = c.wheel_left_m_s;
+    w.right_m_s = c.wheel_right_m_s;
+    w.camera_request = c.camera_request;
+    answers_[it->second] = w;
+  }
+  commands_cv_.notify_all();
+}
+
+void SimNode::Exchange(const std::vector<size_t>& robots, const std::vector<wire::BodySensors>& sensors,
+                       std::vector<controller::WheelCommand>& commands) {
+  std::unique_lock lock(mutex_);
+  expected_tick_ = sensors.empty() ? 0 : sensors.front().tick;
+  answers_.clear();
+  const int64_t timeout_ms = first_exchange_ ? options_.remote_first_timeout_ms : options_.remote_timeout_ms;
+  first_exchange_ = false;
+  lock.unlock();
+  for (const wire::BodySensors& s : sensors) Write(body_sensors_, s);
+  lock.lock();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  // A STOP ends the wait early: the remote agents stop answering on it.
+  commands_cv_.wait_until(lock, deadline, [&] { return answers_.size() == robots.size() || stop_pending_; });
+  const bool stopping = stop_pending_;
+  for (size_t k = 0; k < robots.size(); ++k) {
+    const auto it = answers_.find(robots[k]);
+    if (it != answers_.end()) {
+      commands[k] = it->second;
+    } else {
+      commands[k] = {};  // a silent body stands still
+      if (stopping) continue;
+      if (remote_timeouts_++ % 100 == 0) {
+        spdlog::warn("remote body {} did not answer tick {} within {} ms (wheels stopped)", sensors[k].robot_id,
+                     expected_tick_, timeout_ms);
+      }
+    }
+  }
+}
+
+void SimNode::Run(const std::function<bool()>& stop) {
+  sim_.Announce();
+  int64_t t0_ns = 0;
+  uint64_t tick0 = 0;
+  while (!stop()) {
+    stop_pending_ = false;  // the commands below are handled now
+    for (const wire::TrialCommand& c : trial_commands_.Drain()) {
+      const bool was_running = sim_.running();
+      const std::string was_trial = sim_.trial_id();
+      sim_.HandleCommand(c);
+      if (sim_.running() && (!was_running || sim_.trial_id() != was_trial)) {
+        ++trials_started_;
+        first_exchange_ = true;
+        t0_ns = common::MonotonicNowNs();
+        tick0 = sim_.tick();
+        spdlog::info("trial {} started: {} robots, speed {}", sim_.trial_id(), sim_.world().size(),
+                     options_.speed > 0 ? std::to_string(options_.speed) : std::string("max"));
+      } else if (was_running && !sim_.running()) {
+        spdlog::info("trial {} ended at t = {:.2f} s", was_trial, static_cast<double>(sim_.tick()) * kTickS);
+      }
+    }
+    if (!sim_.running()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
+    if (options_.speed > 0.0) {
+      const double ahead_ns = static_cast<double>(sim_.tick() - tick0) * static_cast<double>(kTickNs) / options_.speed;
+      const int64_t deadline = t0_ns + static_cast<int64_t>(ahead_ns);
+      const int64_t now = common::MonotonicNowNs();
+      if (deadline > now) std::this_thread::sleep_for(std::chrono::nanoseconds(deadline - now));
+    }
+    ApplyRealPoses();
+    sim_.Tick();
+    ++ticks_run_;
+    if (!sim_.running()) spdlog::info("trial {} reached its duration", sim_.trial_id());
+  }
+  sim_.Shutdown();
+}
+
+}  // namespace swarm::sim

@@ -1,0 +1,105 @@
+// SimNode: the DDS face of a Simulation (sim_agents executable, DDS mode).
+//
+// Publishes, for every in-process sim robot, exactly what a robot_agent
+// publishes (AgentStatus kind SIM with liveliness, Telemetry, RobotEvent:
+// they come from the same swarm::agent::AgentCore), the truth of every
+// simulated body as MocapPose, and VirtualProximity for each real robot.
+// Subscribes to swarm/trial (every sim robot obeys START / STOP like an
+// agent), to mocap/pose (real robots' poses: moving obstacles in the world)
+// and to sim/body_command (remote bodies' answers; their frames go out on
+// sim/body_sensors).
+//
+// Clock: 10 ms ticks, paced at `speed` x real time (speed <= 0: as fast as
+// possible). The trial's sim time is tick x 10 ms whatever the speed.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "robot_agent/agent/mailbox.h"
+#include "sim_agents/simulation.h"
+#include "swarm_dds/participant.h"
+
+namespace swarm::sim {
+
+struct SimNodeOptions {
+  double speed = 1.0;                      // x real time; <= 0: as fast as possible
+  int64_t remote_first_timeout_ms = 5000;  // wait for a remote body's first command of a trial
+  int64_t remote_timeout_ms = 1000;        // then per tick; a late body gets a zero command
+  std::string host;                        // AgentStatus.host
+};
+
+class SimNode final : public Sink, public RemoteBodies {
+ public:
+  // Throws std::invalid_argument for a bad spec (naming the field).
+  SimNode(dds::Participant& participant, const SimSpec& spec, const SimNodeOptions& options);
+  ~SimNode() override;
+
+  // Serves trials until `stop()` returns true (polled every tick, or every
+  // 10 ms while idle). Ends a running trial on the way out.
+  void Run(const std::function<bool()>& stop);
+
+  uint64_t trials_started() const { return trials_started_.load(); }
+  uint64_t ticks_run() const { return ticks_run_.load(); }
+  uint64_t remote_timeouts() const { return remote_timeouts_.load(); }
+  uint64_t write_failures() const { return write_failures_.load(); }
+
+  // Sink
+  void OnStatus(const wire::AgentStatus& s) override;
+  void OnTelemetry(const wire::Telemetry& t) override;
+  void OnEvent(const wire::RobotEvent& e) override;
+  void OnMocap(const wire::MocapPose& m) override;
+  void OnVirtualIr(const wire::VirtualProximity& v) override;
+  // RemoteBodies
+  void Exchange(const std::vector<size_t>& robots, const std::vector<wire::BodySensors>& sensors,
+                std::vector<controller::WheelCommand>& commands) override;
+
+ private:
+  void OnMocapSample(const wire::MocapPose& m);
+  void OnBodyCommand(const wire::BodyCommand& c);
+  void ApplyRealPoses();
+  template <typename W, typename T>
+  void Write(W& writer, const T& sample) {
+    if (!writer.Write(sample)) ++write_failures_;
+  }
+
+  SimNodeOptions options_;
+  Simulation sim_;
+  std::map<std::string, size_t> real_by_subject_;  // real robots' mocap subjects
+  std::map<std::string, size_t> remote_by_id_;
+
+  dds::Writer<wire::AgentStatus> status_;
+  dds::Writer<wire::Telemetry> telemetry_;
+  dds::Writer<wire::RobotEvent> events_;
+  dds::Writer<wire::MocapPose> mocap_;
+  dds::Writer<wire::VirtualProximity> virtual_ir_;
+  dds::Writer<wire::BodySensors> body_sensors_;
+
+  agent::Mailbox<wire::TrialCommand> trial_commands_;
+  std::mutex mutex_;  // guards the two blocks below
+  std::condition_variable commands_cv_;
+  std::map<size_t, wire::Pose2D> real_poses_;  // newest valid mocap pose per real robot
+  uint64_t expected_tick_ = 0;
+  bool first_exchange_ = true;
+  std::map<size_t, controller::WheelCommand> answers_;  // remote robot -> command for expected_tick_
+
+  std::atomic<bool> stop_pending_{false};  // a STOP / ABORT arrived: stop waiting for remote bodies
+  std::atomic<uint64_t> trials_started_{0};
+  std::atomic<uint64_t> ticks_run_{0};
+  std::atomic<uint64_t> remote_timeouts_{0};
+  std::atomic<uint64_t> write_failures_{0};
+
+  // Readers last: they are destroyed first, so no callback sees a dead member.
+  std::unique_ptr<dds::Reader<wire::TrialCommand>> trial_reader_;
+  std::unique_ptr<dds::Reader<wire::MocapPose>> mocap_reader_;
+  std::unique_ptr<dds::Reader<wire::BodyCommand>> body_command_reader_;
+};
+
+}  // namespace swarm::sim

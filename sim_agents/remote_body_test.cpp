@@ -1,0 +1,148 @@
+// A remote body: a real robot_agent process (--body sim) drives a body in a
+// sim_agents world over DDS (sim/body_sensors, sim/body_command). Domain 70.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "swarm_dds/participant.h"
+
+namespace swarm::sim {
+namespace {
+
+using namespace std::chrono_literals;
+
+pid_t Spawn(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int StopProcess(pid_t pid) {
+  kill(pid, SIGTERM);
+  int status = 0;
+  for (int k = 0; k < 500; ++k) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::this_thread::sleep_for(10ms);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return -2;
+}
+
+// Kills the child processes a failed assertion leaves behind.
+struct Children {
+  std::vector<pid_t> pids;
+  ~Children() {
+    for (pid_t p : pids) {
+      if (kill(p, 0) == 0) {
+        kill(p, SIGKILL);
+        waitpid(p, nullptr, 0);
+      }
+    }
+  }
+};
+
+TEST(RemoteBody, RobotAgentProcessMovesInTheWorld) {
+  const std::string path = ::testing::TempDir() + "sim_agents_remote_test.yaml";
+  {
+    std::ofstream f(path);
+    f << "trial: remote_test\n"
+         "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
+         "robots:\n"
+         "  - {id: local1, mode: sim, start: {x_m: 0.3, y_m: 0.3, yaw_deg: 0}}\n"
+         "  - {id: remote1, mode: sim, start: {x_m: 1.0, y_m: 0.5, yaw_deg: 90}}\n"
+         "stop: {duration_s: 60}\n"
+         "sim: {speed: 5, seed: 4}\n";
+  }
+  dds::ParticipantOptions o;
+  o.domain_id = 70;
+  o.name = "remote_body_test";
+  auto gs = dds::Participant::Create(o);
+  std::mutex mu;
+  std::map<std::string, std::vector<wire::MocapPose>> mocap;
+  std::map<std::string, wire::AgentStatus> status;
+  std::map<std::string, size_t> telemetry;
+  dds::ReaderCallbacks<wire::MocapPose> mc;
+  mc.on_sample = [&](const wire::MocapPose& m, const dds::SampleInfo&) {
+    std::lock_guard l(mu);
+    mocap[m.subject].push_back(m);
+  };
+  dds::Reader<wire::MocapPose> mocap_reader(*gs, std::move(mc));
+  dds::ReaderCallbacks<wire::AgentStatus> sc;
+  sc.on_sample = [&](const wire::AgentStatus& s, const dds::SampleInfo&) {
+    std::lock_guard l(mu);
+    status[s.robot_id] = s;
+  };
+  dds::Reader<wire::AgentStatus> status_reader(*gs, std::move(sc));
+  dds::ReaderCallbacks<wire::Telemetry> tc;
+  tc.on_sample = [&](const wire::Telemetry& t, const dds::SampleInfo&) {
+    std::lock_guard l(mu);
+    ++telemetry[t.robot_id];
+  };
+  dds::Reader<wire::Telemetry> telemetry_reader(*gs, std::move(tc));
+  dds::Writer<wire::TrialCommand> trial(*gs);
+
+  const pid_t world = Spawn({SIM_AGENTS_EXE, "--spec", path, "--robots", "local1", "--remote", "remote1",
+                             "--domain", "70", "--log-level", "warn"});
+  const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "remote1", "--body", "sim", "--domain", "70",
+                             "--log-level", "warn"});
+  Children children{{world, agent}};
+  auto wait_for = [&](auto pred) {
+    for (int k = 0; k < 2000; ++k) {
+      {
+        std::lock_guard l(mu);
+        if (pred()) return true;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_for([&] { return status.count("local1") && status.count("remote1"); }));
+  wire::TrialCommand start;
+  start.trial_id = "remote_test";
+  start.action = wire::TrialAction::kStart;
+  start.seq = 1;
+  start.robot_ids = {"local1", "remote1"};
+  start.seed = 4;
+  trial.Write(start);
+  // 3 s of trial time (0.6 s at speed 5): the remote robot's body moves.
+  const bool moved = wait_for([&] {
+    const auto& m = mocap["remote1"];
+    if (m.size() < 300) return false;
+    return std::hypot(m.back().x_m - 1.0, m.back().y_m - 0.5) > 0.05;
+  });
+  EXPECT_TRUE(moved);
+  {
+    std::lock_guard l(mu);
+    EXPECT_EQ(status["remote1"].kind, wire::AgentKind::kSim);  // robot_agent with a simulated body
+    EXPECT_EQ(status["remote1"].state, wire::AgentState::kRunning);
+    EXPECT_GT(telemetry["remote1"], 10u);  // the agent's own telemetry
+    EXPECT_GT(telemetry["local1"], 10u);
+  }
+  start.action = wire::TrialAction::kStop;
+  start.seq = 2;
+  trial.Write(start);
+  EXPECT_TRUE(wait_for([&] { return status["remote1"].state == wire::AgentState::kFinished; }));
+  EXPECT_EQ(StopProcess(agent), 0);
+  EXPECT_EQ(StopProcess(world), 0);
+}
+
+}  // namespace
+}  // namespace swarm::sim
