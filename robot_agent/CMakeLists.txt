@@ -25,6 +25,7 @@ add_library(robot_agent_bodies STATIC
 )
 target_compile_options(robot_agent_bodies PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(robot_agent_bodies PUBLIC swarm_controller yaml-cpp)
+include(body/sim_body.cmake)  # `sim`: remote body in a sim_agents world (issue 4)
 
 # robot_agent_core: the agent's logic without DDS (trial handling, telemetry
 # and events, the fixed-rate loop, the non-blocking sink).

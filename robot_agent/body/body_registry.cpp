@@ -4,6 +4,9 @@
 
 #include "robot_agent/body/epuck_spi_body.h"
 #include "robot_agent/body/replay_body.h"
+#ifdef SWARM_WITH_SIM_BODY
+#include "robot_agent/body/sim_body.h"
+#endif
 
 namespace swarm::body {
 
@@ -35,6 +38,9 @@ namespace {
 void RegisterBuiltinBodies(BodyRegistry& r) {
   r.Add("replay", MakeReplayBody);
   r.Add("epuck-spi", MakeEpuckSpiBody);
+#ifdef SWARM_WITH_SIM_BODY
+  r.Add("sim", MakeSimBody);
+#endif
 }
 
 }  // namespace
