@@ -1,6 +1,8 @@
 // MakeEpuckSpiBody: the real hardware wiring (spidev + V4L2 camera) from one
 // robot YAML. Kept apart from epuck_spi_body.cpp so that file (and its tests)
 // never touch a device.
+#include <opencv2/core.hpp>
+
 #include <memory>
 #include <stdexcept>
 
@@ -32,6 +34,10 @@ std::unique_ptr<Body> MakeEpuckSpiBody(const BodyContext& context) {
 
   std::unique_ptr<camera::Camera> cam;
   if (config.camera_enabled && camera_config.enabled) {
+    // One classification thread is enough, and OpenCV's own worker threads
+    // would compete with the 10 ms control loop (one core on the e-puck's
+    // ARM9); single-threaded is also faster under load (bench/camera_classify.sh).
+    cv::setNumThreads(1);
     cam = std::make_unique<camera::AsyncCamera>(std::make_unique<camera::VideoCaptureSource>(camera_config.capture),
                                                 camera_config.classifier, camera_config.capture.flush_frames);
   }

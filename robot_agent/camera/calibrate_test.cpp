@@ -75,6 +75,19 @@ TEST_F(CalibrateTest, LearntThresholdsClassifyHeldOutFrames) {
   EXPECT_EQ(m.at(wire::CameraClass::kNeither, wire::CameraClass::kRobot), 0) << m.ToString();
 }
 
+// The default floors are for lab light; at a fifth of it every colour falls
+// below them. Calibrating with frames taken in that light recovers them.
+TEST(Calibrate, DimLightCalibrationRecoversWhatTheDefaultsMiss) {
+  const auto train = StandardSet(0.2, 3, 100);
+  const auto test = StandardSet(0.2, 3, 7000);
+  const ConfusionMatrix before = Evaluate(ColorClassifier(ClassifierConfig{}), test);
+  EXPECT_LE(before.accuracy(), 0.3) << before.ToString();
+  const CalibrationResult result = Calibrate(train);
+  const ConfusionMatrix after = Evaluate(ColorClassifier(result.config), test);
+  EXPECT_GE(after.accuracy(), 0.95) << after.ToString();
+  EXPECT_LT(result.config.robot.val_min_frac, ClassifierConfig{}.robot.val_min_frac);
+}
+
 TEST_F(CalibrateTest, CommandWritesALoadableCameraSection) {
   WriteTrainingSet();
   CalibrateCameraOptions options;

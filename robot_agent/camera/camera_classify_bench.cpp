@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   const int iterations = argc > 1 ? std::max(1, std::atoi(argv[1])) : 200;
   const int width = argc > 2 ? std::atoi(argv[2]) : 640;
   const int process_width = argc > 3 ? std::atoi(argv[3]) : 160;
+  cv::setNumThreads(1);  // as on the robot (MakeEpuckSpiBody): no OpenCV worker threads
   ClassifierConfig config;
   config.process_width_px = process_width;
   const ColorClassifier classifier(config);
