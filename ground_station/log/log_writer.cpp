@@ -91,13 +91,19 @@ class LogWriter::Impl {
   explicit Impl(const std::string& path) : db_(path, Database::Mode::kReadWriteCreate) {
     db_.Exec("PRAGMA journal_mode=WAL");
     db_.Exec("PRAGMA synchronous=NORMAL");
+    db_.Exec("PRAGMA cache_size=-65536");  // 64 MiB page cache: big batches stay in memory
     const int64_t version = db_.UserVersion();
     if (version > kSchemaVersion) {
       throw LogError("log '" + path + "' has schema version " + std::to_string(version) +
                      ", newer than this recorder's " + std::to_string(kSchemaVersion));
     }
+    // schema.sql: the tables, then (after the "-- @indexes" marker) the
+    // indexes, which are built at close.
+    const std::string schema = kSchemaSql;
+    const size_t marker = schema.find("-- @indexes");
+    index_sql_ = marker == std::string::npos ? "" : schema.substr(marker);
     db_.Exec("BEGIN");
-    db_.Exec(kSchemaSql);
+    db_.Exec(schema.substr(0, marker));
     db_.Exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
     db_.Exec("COMMIT");
     telemetry_ = db_.Prepare(
@@ -139,6 +145,7 @@ class LogWriter::Impl {
   }
 
   Database& db() { return db_; }
+  const std::string& index_sql() const { return index_sql_; }
 
   // Each returns true when the row was written.
   bool Insert(const Sample<wire::Telemetry>& s) {
@@ -413,6 +420,7 @@ class LogWriter::Impl {
   }
 
   Database db_;
+  std::string index_sql_;
   Statement telemetry_, mocap_, events_, status_, agent_seen_, slot_, lost_, commands_, coverage_, alignment_,
       metric_, stats_;
 };
@@ -482,6 +490,7 @@ void LogWriter::Close() {
   }
   if (thread_.joinable()) thread_.join();
   try {
+    impl_->db().Exec(impl_->index_sql());
     // Fold the WAL back into the main file so the log is a single file again.
     impl_->db().Exec("PRAGMA wal_checkpoint(TRUNCATE)");
   } catch (const LogError& e) {

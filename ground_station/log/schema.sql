@@ -21,6 +21,11 @@
 --     fsm_state 'MOVING', events.kind 'POINT_STORED', obstacle_kind 'ROBOT'.
 --   * Every table has an INTEGER PRIMARY KEY `id` (the rowid) that only grows,
 --     so a live reader can poll "WHERE id > last_id".
+--   * Indexes (telemetry_robot_t, mocap_subject_t, events_robot_t on
+--     (robot_id|subject, t_ns)) are created when the recorder closes the log:
+--     maintaining them during the trial would halve the ingest rate, and live
+--     readers poll by id. A log whose recorder was killed has none (queries
+--     still work, just slower; `swarm-gs report` does not need them).
 --   * Rows become visible in batched transactions committed at most 100 ms
 --     after the sample arrived. A killed recorder loses at most the last
 --     uncommitted batch; everything committed stays readable.
@@ -122,7 +127,6 @@ CREATE TABLE IF NOT EXISTS telemetry (
   overruns        INTEGER,
   tick            INTEGER
 );
-CREATE INDEX IF NOT EXISTS telemetry_robot_t ON telemetry(robot_id, t_ns);
 
 -- mocap/pose: ground truth from the Vicon bridge or the simulator.
 CREATE TABLE IF NOT EXISTS mocap (
@@ -139,7 +143,6 @@ CREATE TABLE IF NOT EXISTS mocap (
   occluded INTEGER NOT NULL,           -- 1: pose not valid (x/y/z/yaw/quaternion meaningless)
   qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL, qw REAL NOT NULL
 );
-CREATE INDEX IF NOT EXISTS mocap_subject_t ON mocap(subject, t_ns);
 
 -- swarm/events: controller events, plus AGENT_LOST rows written by the ground
 -- station itself (seq 0, t_ns = ns since the trial's start_ns on the recorder clock).
@@ -166,7 +169,6 @@ CREATE TABLE IF NOT EXISTS events (
   memory_size INTEGER,
   detail    TEXT
 );
-CREATE INDEX IF NOT EXISTS events_robot_t ON events(robot_id, t_ns);
 
 -- swarm/trial: every TrialCommand sent or seen.
 CREATE TABLE IF NOT EXISTS commands (
@@ -223,3 +225,8 @@ CREATE TABLE IF NOT EXISTS recorder_stats (
   malformed INTEGER NOT NULL,          -- rejected whole (empty key, non-finite number, ...): never half written
   recv_ns   INTEGER NOT NULL
 );
+
+-- @indexes (executed at close; see the conventions above)
+CREATE INDEX IF NOT EXISTS telemetry_robot_t ON telemetry(robot_id, t_ns);
+CREATE INDEX IF NOT EXISTS mocap_subject_t ON mocap(subject, t_ns);
+CREATE INDEX IF NOT EXISTS events_robot_t ON events(robot_id, t_ns);
