@@ -2,7 +2,9 @@
 // controller, one thread, headless (no sink), at constant density (about 5
 // robots per 1.5 m^2), and heap bytes per robot. One line per case:
 //   robots=N robot_ticks_per_s=X bytes_per_robot=Y wall_robot_ticks_per_s=W
-// X is per second of this thread's CPU time, W per second of wall time.
+//   world_only_robot_ticks_per_s=V
+// X is per second of this thread's CPU time, W per second of wall time, V
+// the world alone (sensing + drive + contacts) with a scripted drive.
 #include <malloc.h>
 
 #include <time.h>
@@ -88,8 +90,30 @@ int main(int argc, char** argv) {
       bytes = std::max(bytes, (HeapBytes() - heap0) / n);
     }
     const double done = static_cast<double>(n) * static_cast<double>(trial_ticks * trials);
-    std::printf("robots=%d robot_ticks_per_s=%.0f bytes_per_robot=%zu wall_robot_ticks_per_s=%.0f\n", n, done / cpu_s,
-                bytes, done / wall_s);
+    // The world's own share: the same scene with a scripted drive (forward,
+    // then a 90 deg turn, per robot) instead of the controller.
+    double world_cpu_s = 0.0;
+    {
+      swarm::sim::World world(spec);
+      std::vector<swarm::controller::WheelCommand> cmd(n);
+      swarm::controller::SensorFrame frame;
+      const uint64_t ticks = trial_ticks * trials;
+      const double cpu0 = ThreadCpuS();
+      for (uint64_t t = 0; t < ticks; ++t) {
+        const bool turning = t % 290 >= 200;
+        for (int i = 0; i < n; ++i) {
+          world.Sense(i, frame);
+          const bool blocked = frame.ir[0] > 200 || frame.ir[7] > 200;
+          cmd[i].left_m_s = turning || blocked ? -0.046 : 0.1;
+          cmd[i].right_m_s = turning || blocked ? 0.046 : 0.1;
+        }
+        world.Step(cmd);
+      }
+      world_cpu_s = ThreadCpuS() - cpu0;
+    }
+    std::printf("robots=%d robot_ticks_per_s=%.0f bytes_per_robot=%zu wall_robot_ticks_per_s=%.0f "
+                "world_only_robot_ticks_per_s=%.0f\n",
+                n, done / cpu_s, bytes, done / wall_s, done / world_cpu_s);
     std::fflush(stdout);
   }
   return 0;
