@@ -22,9 +22,20 @@ namespace {
 using testing::Json;
 using testing::JsonParser;
 
-std::string TempLog(const std::string& name) {
+std::filesystem::path TempDirectory() {
   // One directory per process: ctest runs each test as its own process, in parallel.
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("dashboard_server_test." + std::to_string(getpid()));
+  return std::filesystem::path(::testing::TempDir()) / ("dashboard_server_test." + std::to_string(getpid()));
+}
+
+class RemoveTempDirectory : public ::testing::Environment {
+ public:
+  void TearDown() override { std::filesystem::remove_all(TempDirectory()); }
+};
+const ::testing::Environment* const kRemoveTempDirectory =
+    ::testing::AddGlobalTestEnvironment(new RemoveTempDirectory);
+
+std::string TempLog(const std::string& name) {
+  const auto dir = TempDirectory();
   std::filesystem::create_directories(dir);
   const auto path = dir / (name + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);

@@ -60,7 +60,9 @@ void LogFollower::Rebuild(const std::optional<log::TrialRow>& trial, const std::
   for (const auto& r : sample.odom) clock_robots_.insert(r.robot_id);
   for (const auto& r : sample.truth) clock_subjects_.insert(r.subject);
 
-  auto model = std::make_unique<TrialModel>(options_.model, reader_->Arena(), clock);
+  const analysis::ArenaPolygon arena = reader_->Arena();
+  arena_known_ = arena.vertices.size() >= 3;
+  auto model = std::make_unique<TrialModel>(options_.model, arena, clock);
   std::lock_guard<std::mutex> lock(mutex_);
   model_ = std::move(model);
   ++epoch_;
@@ -71,6 +73,7 @@ void LogFollower::Rebuild(const std::optional<log::TrialRow>& trial, const std::
 bool LogFollower::NeedsRebuild(const std::optional<log::TrialRow>& trial, const std::vector<log::AgentRow>& agents,
                                const Chunk& incoming) const {
   if (!model_) return true;
+  if (!arena_known_ && trial && reader_->Arena().vertices.size() >= 3) return true;
   if (!clock_has_data_) return !incoming.odom.rows.empty() || !incoming.truth.rows.empty();
   if (KindSignature(agents) != clock_kinds_) return true;
   if (clock_shared_) return false;  // tau = t_ns for every source

@@ -87,6 +87,8 @@ class LogFollower {
   std::string clock_kinds_;
   std::set<std::string> clock_robots_, clock_subjects_;
   bool finished_aligned_ = false;
+  // The model was built before the trial row (and its arena) was committed.
+  bool arena_known_ = false;
 };
 
 }  // namespace swarm::dashboard

@@ -10,6 +10,7 @@
 #include "ground_station/dashboard/json_test_util.h"
 #include "ground_station/dashboard/sim_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
+#include "ground_station/log/log_writer.h"
 
 namespace swarm::dashboard {
 namespace {
@@ -17,9 +18,20 @@ namespace {
 using testing::Json;
 using testing::JsonParser;
 
-std::string TempLog(const std::string& name) {
+std::filesystem::path TempDirectory() {
   // One directory per process: ctest runs each test as its own process, in parallel.
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("dashboard_follower_test." + std::to_string(getpid()));
+  return std::filesystem::path(::testing::TempDir()) / ("dashboard_follower_test." + std::to_string(getpid()));
+}
+
+class RemoveTempDirectory : public ::testing::Environment {
+ public:
+  void TearDown() override { std::filesystem::remove_all(TempDirectory()); }
+};
+const ::testing::Environment* const kRemoveTempDirectory =
+    ::testing::AddGlobalTestEnvironment(new RemoveTempDirectory);
+
+std::string TempLog(const std::string& name) {
+  const auto dir = TempDirectory();
   std::filesystem::create_directories(dir);
   const auto path = dir / (name + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
@@ -101,6 +113,24 @@ TEST(LogFollower, GrowingLogIsFollowedWithoutRebuilding) {
   EXPECT_GT(f.model()->stamps().events, before.events);
   const Json events = JsonParser::Parse(f.model()->EventsJson(0, 5000, ""));
   EXPECT_EQ(events["events"].arr.back()["detail"].str, "marker-1");
+}
+
+TEST(LogFollower, ArenaCommittedAfterTheFirstPollIsPickedUp) {
+  // The recorder has created the log but not yet committed the trial row.
+  const std::string path = TempLog("late_arena");
+  log::LogWriter writer(log::LogWriterOptions{.path = path});
+  writer.Flush();
+  LogFollower f(path, FollowerOptions{});
+  PollAll(f);
+  {
+    std::lock_guard<std::mutex> lock(f.mutex());
+    EXPECT_EQ(JsonParser::Parse(f.model()->CoverageMapJson())["cols"].num, 0);
+  }
+  WriteTestTrialHeader(writer, "late", 1.0, 1.0, 10.0, 1, 1'000'000'000);
+  PollAll(f);
+  std::lock_guard<std::mutex> lock(f.mutex());
+  EXPECT_EQ(JsonParser::Parse(f.model()->CoverageMapJson())["cols"].num, 100);
+  EXPECT_EQ(JsonParser::Parse(f.model()->TrialJson())["trial_id"].str, "late");
 }
 
 TEST(LogFollower, RecorderAlignedClockPutsSourcesOnTheTrialAxis) {
