@@ -32,7 +32,8 @@ swarm_add_test(sweep_test
     results_csv_test.cpp
     summary_test.cpp
     sweep_runner_test.cpp
-  LIBS swarm_sweep
+    sweep_command_test.cpp
+  LIBS swarm_sweep CLI11::CLI11
   LABELS ground_station
 )
 if(TARGET sweep_test)

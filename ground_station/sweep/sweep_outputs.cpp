@@ -1,6 +1,7 @@
 #include "ground_station/sweep/sweep_outputs.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -268,11 +269,14 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
 cv::Mat DrawMaps(const SweepSpec& sweep, const std::vector<PointRows>& groups, int jobs) {
   const TrialSettings settings{sweep.metric, sweep.escape_distance_m, sweep.coverage_inset_m};
   std::vector<cv::Mat> maps(groups.size());
+  // Specs built on this thread (yaml-cpp nodes are not safe to share across threads).
+  const uint64_t seed = TrialSeed(sweep.base.sim.seed, 0);
+  std::vector<spec::TrialSpec> specs;
+  for (const PointRows& g : groups) specs.push_back(BuildTrialSpec(sweep, g.point, seed));
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next.fetch_add(1); i < groups.size(); i = next.fetch_add(1)) {
-      const uint64_t seed = TrialSeed(sweep.base.sim.seed, 0);
-      const analysis::TrialAnalysis a = AnalyzeSweepTrial(BuildTrialSpec(sweep, groups[i].point, seed), settings);
+      const analysis::TrialAnalysis a = AnalyzeSweepTrial(specs[i], settings);
       cv::Mat map = report::DrawCoverageMap(a, 760);
       cv::Mat strip = report::Canvas(map.cols, 34);
       report::PutText(strip, groups[i].point.Label(sweep.params) + " (rep 0, seed " + std::to_string(seed) + ")",

@@ -52,9 +52,13 @@ SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::os
   std::set<std::string> done_keys;
   for (const ResultRow& r : existing.rows) done_keys.insert(TrialKey(r.params, r.rep));
 
+  // Trial specs are built here, on one thread: yaml-cpp nodes are not safe
+  // to read from several threads at once.
   struct Job {
     GridPoint point;
     int rep;
+    uint64_t seed;
+    spec::TrialSpec spec;
   };
   std::vector<Job> jobs;
   SweepStats stats;
@@ -67,7 +71,8 @@ SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::os
         ++stats.skipped;
         continue;
       }
-      jobs.push_back({p, rep});
+      const uint64_t seed = TrialSeed(sweep.base.sim.seed, rep);
+      jobs.push_back({p, rep, seed, BuildTrialSpec(sweep, p, seed)});
     }
   }
   ResultsWriter writer(csv, existing);
@@ -92,11 +97,11 @@ SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::os
       const size_t i = next.fetch_add(1);
       if (i >= jobs.size()) return;
       const Job& job = jobs[i];
-      const uint64_t seed = TrialSeed(sweep.base.sim.seed, job.rep);
+      const uint64_t seed = job.seed;
       std::string error;
       try {
         const auto start = std::chrono::steady_clock::now();
-        const TrialMetrics m = RunSweepTrial(BuildTrialSpec(sweep, job.point, seed), settings);
+        const TrialMetrics m = RunSweepTrial(job.spec, settings);
         ResultRow row;
         row.params = job.point.Values(sweep.params);
         row.rep = job.rep;
