@@ -45,7 +45,10 @@ sim::SimSpec SimSpecOf(const spec::TrialSpec& spec) {
   return s;
 }
 
-double YawOf(const wire::MocapPose& m) { return 2.0 * std::atan2(m.qz, m.qw); }
+// Heading about +z of the unit quaternion (as the log writer computes it).
+double YawOf(const wire::MocapPose& m) {
+  return std::atan2(2.0 * (m.qw * m.qz + m.qx * m.qy), 1.0 - 2.0 * (m.qy * m.qy + m.qz * m.qz));
+}
 
 // Runs the batch trial; `collect_all` keeps telemetry and events for the full
 // analysis, otherwise only the live coverage grid is fed (coverage sweeps:
