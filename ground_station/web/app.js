@@ -582,9 +582,11 @@ function drawFsm(t) {
   ctx.drawImage(fsmCache, 0, 0);
   ctx.strokeStyle = "rgba(17,24,39,.7)";
   ctx.lineWidth = 1.5 * dpr;
+  // The bins are refetched at most once a second: keep the cursor on them.
+  const xc = Math.min(xAt(t), left + width);
   ctx.beginPath();
-  ctx.moveTo(xAt(t), top);
-  ctx.lineTo(xAt(t), top + ids.length * h);
+  ctx.moveTo(xc, top);
+  ctx.lineTo(xc, top + ids.length * h);
   ctx.stroke();
   const legend = $("fsm-legend");
   if (legend.dataset.states !== f.states.join(",")) {
