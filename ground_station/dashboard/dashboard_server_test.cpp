@@ -14,6 +14,7 @@
 
 #include "ground_station/dashboard/dashboard_run_observer.h"
 #include "ground_station/dashboard/json_test_util.h"
+#include "ground_station/dashboard/test_temp_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
 
 namespace swarm::dashboard {
@@ -22,25 +23,7 @@ namespace {
 using testing::Json;
 using testing::JsonParser;
 
-std::filesystem::path TempDirectory() {
-  // One directory per process: ctest runs each test as its own process, in parallel.
-  return std::filesystem::path(::testing::TempDir()) / ("dashboard_server_test." + std::to_string(getpid()));
-}
-
-class RemoveTempDirectory : public ::testing::Environment {
- public:
-  void TearDown() override { std::filesystem::remove_all(TempDirectory()); }
-};
-const ::testing::Environment* const kRemoveTempDirectory =
-    ::testing::AddGlobalTestEnvironment(new RemoveTempDirectory);
-
-std::string TempLog(const std::string& name) {
-  const auto dir = TempDirectory();
-  std::filesystem::create_directories(dir);
-  const auto path = dir / (name + ".db");
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
-  return path.string();
-}
+using testing::TempLog;
 
 // Sends `request` verbatim over TCP (no client-side path normalisation) and
 // returns the whole response.
@@ -66,7 +49,7 @@ std::string RawRequest(int port, const std::string& request) {
 class DashboardServerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    SyntheticLogOptions o{.path = TempLog("finished")};
+    SyntheticLogOptions o{.path = TempLog("server_finished")};
     o.trial.robots = 3;
     o.trial.duration_s = 20.0;
     SyntheticLog log(o);
@@ -205,7 +188,7 @@ TEST_F(DashboardServerTest, IsReadOnly) {
 
 TEST(DashboardServer, StartFailsClearly) {
   DashboardOptions options;
-  options.log_path = TempLog("does_not_exist");
+  options.log_path = TempLog("server_does_not_exist");
   options.port = 0;
   std::string error;
   EXPECT_EQ(DashboardServer::Start(options, &error), nullptr);
@@ -218,7 +201,7 @@ TEST(DashboardServer, StartFailsClearly) {
 }
 
 TEST(DashboardRunObserver, ServesTheTrialLogOnceItIsOpenedAndSurvivesABusyPort) {
-  SyntheticLogOptions o{.path = TempLog("observer")};
+  SyntheticLogOptions o{.path = TempLog("server_observer")};
   o.trial.robots = 1;
   o.trial.duration_s = 2.0;
   SyntheticLog log(o);
@@ -245,7 +228,7 @@ TEST(DashboardRunObserver, ServesTheTrialLogOnceItIsOpenedAndSurvivesABusyPort) 
 }
 
 TEST(DashboardServer, StreamPushesUpdatesAsTheLogGrows) {
-  SyntheticLogOptions o{.path = TempLog("live")};
+  SyntheticLogOptions o{.path = TempLog("server_live")};
   o.trial.robots = 2;
   o.trial.duration_s = 20.0;
   SyntheticLog log(o);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "ground_station/dashboard/json_test_util.h"
+#include "ground_station/dashboard/test_temp_log.h"
 #include "ground_station/dashboard/sim_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
 #include "ground_station/log/log_writer.h"
@@ -18,25 +19,7 @@ namespace {
 using testing::Json;
 using testing::JsonParser;
 
-std::filesystem::path TempDirectory() {
-  // One directory per process: ctest runs each test as its own process, in parallel.
-  return std::filesystem::path(::testing::TempDir()) / ("dashboard_follower_test." + std::to_string(getpid()));
-}
-
-class RemoveTempDirectory : public ::testing::Environment {
- public:
-  void TearDown() override { std::filesystem::remove_all(TempDirectory()); }
-};
-const ::testing::Environment* const kRemoveTempDirectory =
-    ::testing::AddGlobalTestEnvironment(new RemoveTempDirectory);
-
-std::string TempLog(const std::string& name) {
-  const auto dir = TempDirectory();
-  std::filesystem::create_directories(dir);
-  const auto path = dir / (name + ".db");
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
-  return path.string();
-}
+using testing::TempLog;
 
 void PollAll(LogFollower& f) {
   bool more = true;

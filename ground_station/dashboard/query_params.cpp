@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <type_traits>
 
 namespace swarm::dashboard {
 
@@ -29,40 +31,47 @@ const std::string* QueryReader::Find(const std::string& name) const {
   return it == params_.end() ? nullptr : &it->second;
 }
 
+namespace {
+
+// `text` as a T in [min, max]; nullopt and `error` naming the parameter otherwise.
+template <typename T>
+std::optional<T> ParseInRange(const std::string& name, const std::string& text, T min, T max, const char* what,
+                              std::string* error) {
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, value);
+  bool ok = !text.empty() && r.ec == std::errc() && r.ptr == end;
+  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(value);
+  if (!ok) {
+    *error = "query parameter '" + name + "' must be " + what + ", got '" + text + "'";
+    return std::nullopt;
+  }
+  if (value < min || value > max) {
+    *error = "query parameter '" + name + "' must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+             "], got " + text;
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace
+
 double QueryReader::Double(const std::string& name, double fallback, double min, double max) {
   const std::string* text = Find(name);
   if (text == nullptr) return fallback;
-  double value = 0.0;
-  const char* end = text->data() + text->size();
-  const auto r = std::from_chars(text->data(), end, value);
-  if (text->empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(value)) {
-    Fail("query parameter '" + name + "' must be a number, got '" + *text + "'");
-    return fallback;
-  }
-  if (value < min || value > max) {
-    Fail("query parameter '" + name + "' must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-         "], got " + *text);
-    return fallback;
-  }
-  return value;
+  std::string error;
+  const std::optional<double> v = ParseInRange(name, *text, min, max, "a number", &error);
+  if (!v) Fail(error);
+  return v.value_or(fallback);
 }
 
 int64_t QueryReader::Int(const std::string& name, int64_t fallback, int64_t min, int64_t max) {
   const std::string* text = Find(name);
   if (text == nullptr) return fallback;
-  int64_t value = 0;
-  const char* end = text->data() + text->size();
-  const auto r = std::from_chars(text->data(), end, value);
-  if (text->empty() || r.ec != std::errc() || r.ptr != end) {
-    Fail("query parameter '" + name + "' must be an integer, got '" + *text + "'");
-    return fallback;
-  }
-  if (value < min || value > max) {
-    Fail("query parameter '" + name + "' must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-         "], got " + *text);
-    return fallback;
-  }
-  return value;
+  std::string error;
+  const std::optional<int64_t> v = ParseInRange(name, *text, min, max, "an integer", &error);
+  if (!v) Fail(error);
+  return v.value_or(fallback);
 }
 
 std::string QueryReader::Id(const std::string& name, const std::string& fallback) {
