@@ -1,5 +1,6 @@
 #include "ground_station/orchestrator/trial_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -227,7 +228,14 @@ RunResult RunTrial(const RunOptions& options, const std::function<bool()>& stop_
                                         [](const spec::RobotSlot& s) { return s.mode != spec::SlotMode::kSim; });
   if (wants_agents) {
     spdlog::info("waiting up to {} s for agents of the real/auto slots", spec.discovery_timeout_s);
-    WaitFor([&] { return AllAgentSlotsClaimed(spec, directory.Snapshot()); }, spec.discovery_timeout_s, stop_requested);
+    const auto t0 = Clock::now();
+    if (WaitFor([&] { return AllAgentSlotsClaimed(spec, directory.Snapshot()); }, spec.discovery_timeout_s,
+                stop_requested)) {
+      // Every slot claimed: listen a little longer, so a second agent
+      // claiming the same id (started at the same time) is seen too.
+      const double left_s = spec.discovery_timeout_s - Seconds(Clock::now() - t0);
+      WaitFor([] { return false; }, std::clamp(left_s, 0.0, 1.0), stop_requested);
+    }
   } else {
     // Still listen briefly: a live agent claiming a sim slot's id must be refused.
     WaitFor([] { return false; }, std::min(1.0, spec.discovery_timeout_s), stop_requested);

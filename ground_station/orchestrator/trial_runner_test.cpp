@@ -179,10 +179,12 @@ TEST(TrialRunner, AutoSlotTakesALiveAgentAndSimulatesTheRest) {
 }
 
 TEST(TrialRunner, TwoAgentsClaimingOneIdAreRefused) {
-  TrialFixture run("duplicate", SpecText("fastdds", 84, "  - {id: r1, mode: auto}\n", "{duration_s: 10}", 2.0));
+  TrialFixture run("duplicate", SpecText("fastdds", 84, "  - {id: r1, mode: auto}\n", "{duration_s: 10}", 10.0));
   auto a = run.Agent({"--robots", "r1", "--kind", "real", "--host", "epuck-a"});
   auto b = run.Agent({"--robots", "r1", "--kind", "real", "--host", "epuck-b"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Both agents up before the ground station looks (process start-up is
+  // slow on a loaded machine); the runner also listens 1 s past the claim.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
   const RunResult r = run.Go();
   EXPECT_EQ(r.exit_code, kExitAgents);
   EXPECT_NE(r.message.find("two agents claim robot id 'r1'"), std::string::npos) << r.message;
