@@ -1,6 +1,10 @@
 # ground_station: swarm-gs (trial specs, orchestration, SQLite recorder) plus the
 # analysis, report and dashboard libraries in their own folders. See README.md.
 
+# --- the one JSON text writer (report, dashboard, spec's params_json) -------
+add_library(swarm_json json/json_writer.cpp)
+target_compile_options(swarm_json PRIVATE ${SWARM_WARNINGS})
+
 # --- trial spec loader (also linked by sim_agents) -------------------------
 add_library(swarm_spec
   spec/yaml_map.cpp
@@ -10,7 +14,7 @@ add_library(swarm_spec
 )
 target_compile_options(swarm_spec PRIVATE ${SWARM_WARNINGS})
 # swarm_sim: the arena geometry and SimSpec validation are the simulator's.
-target_link_libraries(swarm_spec PUBLIC yaml-cpp swarm_sim)
+target_link_libraries(swarm_spec PUBLIC yaml-cpp swarm_sim swarm_json)
 
 # --- the trial log: SQLite writer and reader ---------------------------------
 # schema.sql is the documented schema; it is compiled in as a string.
@@ -62,6 +66,7 @@ target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common swarm_das
 # DDS tests use domains 80-99, one per test.
 swarm_add_test(ground_station_test
   SOURCES
+    json/json_writer_test.cpp
     spec/spec_loader_test.cpp
     spec/controller_params_io_test.cpp
     log/log_writer_test.cpp

@@ -36,7 +36,6 @@ add_custom_command(
   VERBATIM)
 
 add_library(swarm_dashboard
-  json_writer.cpp
   query_params.cpp
   path_decimator.cpp
   fsm_timeline.cpp
@@ -50,7 +49,7 @@ add_library(swarm_dashboard
 target_compile_options(swarm_dashboard PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_dashboard
   PUBLIC swarm_analysis swarm_log
-  PRIVATE PkgConfig::HTTPLIB spdlog::spdlog CLI11::CLI11 Threads::Threads)
+  PRIVATE swarm_json PkgConfig::HTTPLIB spdlog::spdlog CLI11::CLI11 Threads::Threads)
 
 add_executable(swarm-dashboard dashboard_main.cpp)
 target_compile_options(swarm-dashboard PRIVATE ${SWARM_WARNINGS})
@@ -69,7 +68,6 @@ target_link_libraries(dashboard_testlog PRIVATE swarm_dashboard_synthetic_log CL
 
 swarm_add_test(dashboard_test
   SOURCES
-    json_writer_test.cpp
     query_params_test.cpp
     path_decimator_test.cpp
     fsm_timeline_test.cpp

@@ -12,12 +12,15 @@
 #include <optional>
 #include <thread>
 
-#include "ground_station/dashboard/json_writer.h"
 #include "ground_station/dashboard/query_params.h"
 #include "ground_station/dashboard/web_assets.h"
+#include "ground_station/json/json_writer.h"
 
 namespace swarm::dashboard {
 namespace {
+
+using json::JsonEscape;
+using json::JsonWriter;
 
 bool IsLoopback(const std::string& address) {
   return address == "localhost" || address == "::1" || address.rfind("127.", 0) == 0;

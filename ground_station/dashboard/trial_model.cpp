@@ -4,11 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ground_station/dashboard/json_writer.h"
+#include "ground_station/json/json_writer.h"
 #include "ground_station/spec/controller_params_io.h"
 
 namespace swarm::dashboard {
 namespace {
+
+using json::JsonWriter;
 
 constexpr double kNsToS = 1e-9;
 

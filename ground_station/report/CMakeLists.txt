@@ -1,17 +1,15 @@
 # swarm_report: summary.json, CSV tables, PNG figures and report.html from a
 # TrialAnalysis (ground_station/analysis).
 add_library(swarm_report
-  json_writer.cpp
   plot.cpp
   figures.cpp
   report.cpp
 )
 target_compile_options(swarm_report PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_report PUBLIC swarm_analysis PRIVATE swarm::opencv Threads::Threads)
+target_link_libraries(swarm_report PUBLIC swarm_analysis PRIVATE swarm_json swarm::opencv Threads::Threads)
 
 swarm_add_test(report_test
   SOURCES
-    json_writer_test.cpp
     plot_test.cpp
     report_test.cpp
   LIBS swarm_report swarm::opencv

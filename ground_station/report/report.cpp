@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "ground_station/report/figures.h"
-#include "ground_station/report/json_writer.h"
+#include "ground_station/json/json_writer.h"
 
 namespace swarm::report {
 namespace {
@@ -22,6 +22,7 @@ namespace {
 using analysis::AlignmentStatus;
 using analysis::RobotResult;
 using analysis::TrialAnalysis;
+using json::JsonWriter;
 
 // Shortest exact text of a double; empty for non-finite (CSV: empty = missing).
 std::string Num(double v) {
@@ -370,7 +371,7 @@ std::string FileSafe(const std::string& id) {
 }
 
 std::string SummaryJson(const TrialAnalysis& a, const TrialInfo& trial) {
-  JsonWriter j;
+  JsonWriter j(JsonWriter::Layout::kIndented);
   j.BeginObject();
   j.IntField("summary_version", 1);
   j.Field("trial_id", trial.trial_id);

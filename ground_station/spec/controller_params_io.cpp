@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
+
+#include "ground_station/json/json_writer.h"
 
 namespace swarm::spec {
 
@@ -60,6 +62,7 @@ bool ParseEventKind(const std::string& name, wire::EventKind* out) { return Pars
 bool ParseObstacleKind(const std::string& name, wire::ObstacleKind* out) { return Parse(name, kObstacle, out); }
 bool ParseCameraClass(const std::string& name, wire::CameraClass* out) { return Parse(name, kCamera, out); }
 
+std::string JsonString(const std::string& s) { return json::JsonQuote(s); }
 std::string JsonNumber(double v) {
   if (!std::isfinite(v)) return "null";
   char buf[32];
@@ -71,28 +74,6 @@ std::string JsonNumber(double v) {
     if (std::strtod(shorter, nullptr) == v) return shorter;
   }
   return buf;
-}
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
 }
 
 std::vector<std::pair<std::string, std::string>> ControllerParamsFields(const wire::ControllerParams& p) {
@@ -126,13 +107,19 @@ std::vector<std::pair<std::string, std::string>> ControllerParamsFields(const wi
 }
 
 std::string ControllerParamsJson(const wire::ControllerParams& params) {
-  std::string out = "{";
+  json::JsonWriter w;
+  w.BeginObject();
   for (const auto& [name, value] : ControllerParamsFields(params)) {
-    if (out.size() > 1) out += ",";
+    w.Key(name);
     const bool quoted = name == "repel_method" || name == "collision_offset" || name == "odometry";
-    out += JsonString(name) + ":" + (quoted ? JsonString(value) : value);
+    if (quoted) {
+      w.String(value);
+    } else {
+      w.Raw(value);
+    }
   }
-  return out + "}";
+  w.EndObject();
+  return w.Take();
 }
 
 }  // namespace swarm::spec

@@ -36,8 +36,12 @@ bool ParseEventKind(const std::string& name, wire::EventKind* out);
 bool ParseObstacleKind(const std::string& name, wire::ObstacleKind* out);
 bool ParseCameraClass(const std::string& name, wire::CameraClass* out);
 
-// JSON helpers: a quoted, escaped string; a number with round-trip precision
-// (non-finite numbers become null).
+// JSON helpers: a quoted, escaped string (json::JsonQuote); a number with
+// round-trip precision (non-finite numbers become null). JsonNumber keeps its
+// printf "%g" form (0.0001, 100000), not json::JsonNumber's shortest to_chars
+// form (1e-04, 1e+05): it is what the log's trial_params values and
+// params_json columns have always held. New JSON documents should use
+// json::JsonWriter.
 std::string JsonString(const std::string& s);
 std::string JsonNumber(double v);
 

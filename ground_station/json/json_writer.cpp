@@ -1,43 +1,55 @@
-#include "ground_station/report/json_writer.h"
+#include "ground_station/json/json_writer.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-namespace swarm::report {
+namespace swarm::json {
 
-std::string JsonQuote(std::string_view s) {
+std::string JsonEscape(std::string_view text) {
   std::string out;
-  out.reserve(s.size() + 2);
-  out += '"';
-  for (const char ch : s) {
+  out.reserve(text.size() + 2);
+  for (const char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
       case '\n': out += "\\n"; break;
       case '\r': out += "\\r"; break;
       case '\t': out += "\\t"; break;
       default:
         if (c < 0x20) {
           char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
           out += buf;
         } else {
           out += ch;  // UTF-8 bytes pass through
         }
     }
   }
-  out += '"';
   return out;
 }
 
+std::string JsonQuote(std::string_view text) { return '"' + JsonEscape(text) + '"'; }
+
+std::string JsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
 void JsonWriter::Newline() {
+  if (layout_ != Layout::kIndented) return;
   out_ += '\n';
   out_.append(2 * stack_.size(), ' ');
+}
+
+void JsonWriter::Separator() {
+  if (!first_.back()) out_ += ',';
+  first_.back() = false;
+  Newline();
 }
 
 void JsonWriter::BeforeValue() {
@@ -50,20 +62,17 @@ void JsonWriter::BeforeValue() {
     key_pending_ = false;
     return;
   }
-  if (!first_.back()) out_ += ',';
-  first_.back() = false;
-  Newline();
+  Separator();
 }
 
 JsonWriter& JsonWriter::Key(std::string_view key) {
   if (stack_.empty() || stack_.back() != Scope::kObject || key_pending_) {
     throw std::logic_error("JsonWriter: key outside an object");
   }
-  if (!first_.back()) out_ += ',';
-  first_.back() = false;
-  Newline();
-  out_ += JsonQuote(key);
-  out_ += ": ";
+  Separator();
+  out_ += '"';
+  out_ += JsonEscape(key);
+  out_ += layout_ == Layout::kIndented ? "\": " : "\":";
   key_pending_ = true;
   return *this;
 }
@@ -84,29 +93,26 @@ JsonWriter& JsonWriter::BeginArray() {
   return *this;
 }
 
-JsonWriter& JsonWriter::EndObject() {
-  if (stack_.empty() || stack_.back() != Scope::kObject || key_pending_) {
-    throw std::logic_error("JsonWriter: EndObject without an open object");
+void JsonWriter::Close(Scope scope, char bracket) {
+  if (stack_.empty() || stack_.back() != scope || key_pending_) {
+    throw std::logic_error(scope == Scope::kObject ? "JsonWriter: EndObject without an open object"
+                                                   : "JsonWriter: EndArray without an open array");
   }
   const bool empty = first_.back();
   stack_.pop_back();
   first_.pop_back();
   if (!empty) Newline();
-  out_ += '}';
-  if (stack_.empty()) out_ += '\n';
+  out_ += bracket;
+  if (stack_.empty() && layout_ == Layout::kIndented) out_ += '\n';
+}
+
+JsonWriter& JsonWriter::EndObject() {
+  Close(Scope::kObject, '}');
   return *this;
 }
 
 JsonWriter& JsonWriter::EndArray() {
-  if (stack_.empty() || stack_.back() != Scope::kArray) {
-    throw std::logic_error("JsonWriter: EndArray without an open array");
-  }
-  const bool empty = first_.back();
-  stack_.pop_back();
-  first_.pop_back();
-  if (!empty) Newline();
-  out_ += ']';
-  if (stack_.empty()) out_ += '\n';
+  Close(Scope::kArray, ']');
   return *this;
 }
 
@@ -124,24 +130,46 @@ JsonWriter& JsonWriter::Bool(bool v) {
 
 JsonWriter& JsonWriter::Int(int64_t v) {
   BeforeValue();
-  out_ += std::to_string(v);
-  return *this;
-}
-
-JsonWriter& JsonWriter::Number(double v) {
-  if (!std::isfinite(v)) return Null();
-  BeforeValue();
-  char buf[32];
+  char buf[24];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   out_.append(buf, res.ptr);
   return *this;
 }
 
+JsonWriter& JsonWriter::Number(double v) {
+  BeforeValue();
+  out_ += JsonNumber(v);
+  return *this;
+}
+
 JsonWriter& JsonWriter::Number(const std::optional<double>& v) { return v ? Number(*v) : Null(); }
+
+JsonWriter& JsonWriter::Fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return Null();
+  BeforeValue();
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  std::string_view text(buf, static_cast<size_t>(res.ptr - buf));
+  if (text.find('.') != std::string_view::npos) {
+    while (text.back() == '0') text.remove_suffix(1);
+    if (text.back() == '.') text.remove_suffix(1);
+  }
+  if (text == "-0") text = "0";
+  out_ += text;
+  return *this;
+}
 
 JsonWriter& JsonWriter::String(std::string_view v) {
   BeforeValue();
-  out_ += JsonQuote(v);
+  out_ += '"';
+  out_ += JsonEscape(v);
+  out_ += '"';
+  return *this;
+}
+
+JsonWriter& JsonWriter::Raw(std::string_view json) {
+  BeforeValue();
+  out_ += json;
   return *this;
 }
 
@@ -150,4 +178,9 @@ const std::string& JsonWriter::str() const {
   return out_;
 }
 
-}  // namespace swarm::report
+std::string JsonWriter::Take() {
+  if (!stack_.empty()) throw std::logic_error("JsonWriter: unclosed object or array");
+  return std::move(out_);
+}
+
+}  // namespace swarm::json
