@@ -28,12 +28,13 @@ target_link_libraries(robot_agent_bodies PUBLIC swarm_controller yaml-cpp)
 include(body/sim_body.cmake)  # `sim`: remote body in a sim_agents world (issue 4)
 
 # robot_agent_core: the agent's logic without DDS (trial handling, telemetry
-# and events, the fixed-rate loop, the non-blocking sink).
+# and events, the fixed-rate loop, the non-blocking sink, mixed-trial IR).
 add_library(robot_agent_core STATIC
   agent/agent_core.cpp
   agent/agent_loop.cpp
   agent/agent_config.cpp
   agent/queued_sink.cpp
+  agent/virtual_ir_mixer.cpp
 )
 target_compile_options(robot_agent_core PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(robot_agent_core PUBLIC swarm_controller Threads::Threads PRIVATE yaml-cpp)
@@ -42,7 +43,9 @@ target_link_libraries(robot_agent_core PUBLIC swarm_controller Threads::Threads 
 if(TARGET swarm_dds AND TARGET swarm_common)
   add_executable(robot_agent agent/robot_agent_main.cpp agent/dds_agent_io.cpp)
   target_compile_options(robot_agent PRIVATE ${SWARM_WARNINGS})
-  target_link_libraries(robot_agent PRIVATE robot_agent_core robot_agent_bodies swarm_common swarm_dds CLI11::CLI11 spdlog::spdlog)
+  # swarm_camera (camera/, below): the `calibrate-camera` subcommand.
+  target_link_libraries(robot_agent PRIVATE robot_agent_core robot_agent_bodies swarm_camera swarm_common swarm_dds
+                        CLI11::CLI11 spdlog::spdlog)
 endif()
 
 # One gtest binary for the whole folder. Other engineers append their test
@@ -60,17 +63,21 @@ set(ROBOT_AGENT_TEST_SOURCES
   agent/agent_core_test.cpp
   agent/agent_loop_test.cpp
   agent/queued_sink_test.cpp
+  agent/virtual_ir_mixer_test.cpp
   body/replay_body_test.cpp
   body/replay_script_test.cpp
 )
 set(ROBOT_AGENT_TEST_LIBS swarm_controller robot_agent_bodies robot_agent_core)
 
 if(TARGET swarm_dds)
-  list(APPEND ROBOT_AGENT_TEST_SOURCES agent/agent_e2e_test.cpp)  # DDS domains 40-59
-  list(APPEND ROBOT_AGENT_TEST_LIBS swarm_dds)
+  list(APPEND ROBOT_AGENT_TEST_SOURCES
+    agent/agent_e2e_test.cpp           # DDS domains 40-59
+    agent/agent_mixed_cli_e2e_test.cpp)  # DDS domains 130-134
+  # swarm_camera: agent_mixed_cli_e2e_test renders frames for calibrate-camera.
+  list(APPEND ROBOT_AGENT_TEST_LIBS swarm_dds swarm_camera)
 endif()
-
-swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS})
+swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS}
+               LABELS robot_agent)
 if(TARGET robot_agent_test)
   target_compile_definitions(robot_agent_test PRIVATE
     ROBOT_AGENT_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/controller/testdata")

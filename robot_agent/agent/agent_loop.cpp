@@ -22,9 +22,16 @@ void MonotonicClock::SleepUntilNs(int64_t t_ns) {
   }
 }
 
+bool MixesVirtualIr(const body::Body& body) { return !body.simulated(); }
+
 AgentLoop::AgentLoop(body::Body& body, AgentCore& core, Mailbox<wire::TrialCommand>& commands, Clock& clock,
-                     AgentLoopOptions options)
-    : body_(body), core_(core), commands_(commands), clock_(clock), options_(options) {}
+                     AgentLoopOptions options, const VirtualIrMixer* virtual_ir)
+    : body_(body),
+      core_(core),
+      commands_(commands),
+      clock_(clock),
+      options_(options),
+      virtual_ir_(virtual_ir != nullptr && MixesVirtualIr(body) ? virtual_ir : nullptr) {}
 
 int64_t AgentLoop::TrialTimeNs() {
   if (body_.paces_loop()) return static_cast<int64_t>(trial_ticks_) * options_.period_ns;
@@ -57,7 +64,8 @@ void AgentLoop::Iterate() {
   }
   if (!core_.running()) return;
   try {
-    const controller::SensorFrame frame = body_.Exchange(command_);
+    controller::SensorFrame frame = body_.Exchange(command_);
+    if (virtual_ir_ != nullptr) frame.ir = virtual_ir_->Apply(frame.ir, clock_.NowNs());
     ++trial_ticks_;
     // The first tick of a trial is at t = 0 (its START).
     const int64_t t_ns = body_.paces_loop() ? static_cast<int64_t>(trial_ticks_ - 1) * options_.period_ns

@@ -8,6 +8,10 @@
 // Each iteration: trial commands from the mailbox go to AgentCore (START
 // rewinds the body, STOP stops its motors); while a trial runs, the previous
 // command goes to Body::Exchange() and the frame to AgentCore::Tick().
+// Mixed trials: with a VirtualIrMixer and a body that is not simulated
+// (MixesVirtualIr), the frame's IR is the hardware's combined with the latest
+// sim/virtual_ir reading for this robot (virtual_ir_mixer.h) before the
+// controller and the telemetry see it.
 // Failures stop the motors and latch FAULT: an exception from the body or the
 // controller, or the loop falling more than max_late_ns behind (the robot
 // would be driving blind).
@@ -19,6 +23,7 @@
 #include "idl/wire_types.h"
 #include "robot_agent/agent/agent_core.h"
 #include "robot_agent/agent/mailbox.h"
+#include "robot_agent/agent/virtual_ir_mixer.h"
 #include "robot_agent/body/body.h"
 
 namespace swarm::agent {
@@ -43,10 +48,17 @@ struct AgentLoopOptions {
   int64_t max_late_ns = 250'000'000;   // behind by more than this: FAULT
 };
 
+// Whether a body's IR readings get sim/virtual_ir added: only a body that is
+// not simulated. A sim body's world already holds every sim robot (and the
+// real ones, from mocap), so adding virtual IR would count them twice.
+bool MixesVirtualIr(const body::Body& body);
+
 class AgentLoop {
  public:
+  // `virtual_ir` (may be null; must outlive the loop): mixed-trial IR, used
+  // only if MixesVirtualIr(body). Its times are on `clock`.
   AgentLoop(body::Body& body, AgentCore& core, Mailbox<wire::TrialCommand>& commands, Clock& clock,
-            AgentLoopOptions options = {});
+            AgentLoopOptions options = {}, const VirtualIrMixer* virtual_ir = nullptr);
 
   // Iterates until `stop_requested()` (polled once per tick; a signal in the
   // executable). Then stops the motors and ends a running trial. Returns 0,
@@ -68,6 +80,7 @@ class AgentLoop {
   Mailbox<wire::TrialCommand>& commands_;
   Clock& clock_;
   AgentLoopOptions options_;
+  const VirtualIrMixer* virtual_ir_;  // null: hardware IR only
   controller::WheelCommand command_;
   int64_t t0_ns_ = 0;            // loop start (deadline origin)
   int64_t trial_start_ns_ = 0;   // clock time of START

@@ -1,6 +1,7 @@
 #include "robot_agent/agent/agent_loop.h"
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <stdexcept>
 
@@ -36,11 +37,12 @@ class FakeBody final : public body::Body {
     clock_.now_ns += work_ns;  // the exchange takes time
     if (fail_at && commands.size() == fail_at) throw std::runtime_error("spi: no reply");
     if (pacing) clock_.now_ns += 123'456;  // whatever: time must come from ticks
-    return {};
+    return frame;
   }
   void Stop() noexcept override { ++stops; }
   std::string name() const override { return "fake"; }
   bool paces_loop() const override { return pacing; }
+  bool simulated() const override { return sim; }
   void OnTrialStart() override { ++starts; }
 
   FakeClock& clock_;
@@ -48,6 +50,8 @@ class FakeBody final : public body::Body {
   int64_t work_ns = 100'000;
   size_t fail_at = 0;
   bool pacing = false;
+  bool sim = false;
+  controller::SensorFrame frame;  // what every Exchange returns
   int stops = 0, starts = 0;
 };
 
@@ -75,6 +79,63 @@ class AgentLoopTest : public ::testing::Test {
   AgentLoop loop_{body_, core_, mailbox_, clock_};
   std::atomic<bool> stop_{false};
 };
+
+// Mixed trials (virtual_ir_mixer.h). The hardware sees nothing over the
+// threshold; the virtual robot for this robot is right in front of IR0.
+class AgentLoopVirtualIrTest : public AgentLoopTest {
+ protected:
+  void SetUp() override {
+    body_.frame.ir = {10, 20, 30, 40, 50, 60, 70, 80};
+    wire::VirtualProximity own;
+    own.robot_id = "epuck-11";
+    own.ir = {1000, 5, 0, 0, 0, 0, 0, 0};
+    wire::VirtualProximity other = own;
+    other.robot_id = "epuck-9";
+    other.ir = {3000, 3000, 3000, 3000, 3000, 3000, 3000, 3000};
+    ASSERT_TRUE(mixer_.Update(own, clock_.now_ns));
+    ASSERT_FALSE(mixer_.Update(other, clock_.now_ns));  // another robot's: ignored
+  }
+  // START, then `ticks` iterations of a loop that has the mixer.
+  void RunTicks(int ticks) {
+    AgentLoop loop(body_, core_, mailbox_, clock_, {}, &mixer_);
+    mailbox_.Post(Command("t1", TrialAction::kStart, 1));
+    for (int i = 0; i < ticks; ++i) loop.Iterate();
+  }
+  bool Confirmed() const {
+    return std::any_of(sink_.events.begin(), sink_.events.end(),
+                       [](const wire::RobotEvent& e) { return e.kind == wire::EventKind::kObstacleConfirmed; });
+  }
+  VirtualIrMixer mixer_{"epuck-11"};  // max age 200 ms
+  static constexpr std::array<uint16_t, 8> kHardware{10, 20, 30, 40, 50, 60, 70, 80};
+  static constexpr std::array<uint16_t, 8> kCombined{1010, 25, 30, 40, 50, 60, 70, 80};
+};
+
+TEST_F(AgentLoopVirtualIrTest, RealBodySeesHardwarePlusOwnVirtualIr) {
+  ASSERT_TRUE(MixesVirtualIr(body_));
+  RunTicks(400);  // 400 x 0.1 ms of fake exchange time: the reading stays fresh
+  ASSERT_FALSE(sink_.telemetry.empty());
+  for (const wire::Telemetry& t : sink_.telemetry) ASSERT_EQ(t.ir, kCombined) << "tick " << t.tick;
+  // The controller got the same frame: the virtual robot is an obstacle.
+  EXPECT_TRUE(Confirmed());
+}
+
+TEST_F(AgentLoopVirtualIrTest, StaleVirtualIrIsDropped) {
+  clock_.now_ns += 200'000'001;  // the sim stopped publishing 0.2 s ago
+  RunTicks(400);
+  ASSERT_FALSE(sink_.telemetry.empty());
+  for (const wire::Telemetry& t : sink_.telemetry) ASSERT_EQ(t.ir, kHardware) << "tick " << t.tick;
+  EXPECT_FALSE(Confirmed());
+}
+
+TEST_F(AgentLoopVirtualIrTest, SimulatedBodyIgnoresVirtualIr) {
+  // Its world already holds the other robots: adding them would count twice.
+  body_.sim = true;
+  ASSERT_FALSE(MixesVirtualIr(body_));
+  RunTicks(400);
+  ASSERT_FALSE(sink_.telemetry.empty());
+  for (const wire::Telemetry& t : sink_.telemetry) ASSERT_EQ(t.ir, kHardware) << "tick " << t.tick;
+  EXPECT_FALSE(Confirmed());
+}
 
 TEST_F(AgentLoopTest, AbsoluteDeadlinesDoNotDrift) {
   body_.work_ns = 3'000'000;  // 3 ms of work per tick

@@ -14,7 +14,19 @@ dds::ReaderCallbacks<wire::TrialCommand> TrialCallbacks(Mailbox<wire::TrialComma
   return callbacks;
 }
 
+dds::ReaderCallbacks<wire::VirtualProximity> VirtualIrCallbacks(VirtualIrMixer& mixer, Clock& clock,
+                                                                std::atomic<uint64_t>& used) {
+  dds::ReaderCallbacks<wire::VirtualProximity> callbacks;
+  callbacks.on_sample = [&mixer, &clock, &used](const wire::VirtualProximity& v, const dds::SampleInfo&) {
+    if (mixer.Update(v, clock.NowNs())) ++used;
+  };
+  return callbacks;
+}
+
 }  // namespace
+
+DdsVirtualIrInput::DdsVirtualIrInput(dds::Participant& participant, VirtualIrMixer& mixer, Clock& clock)
+    : reader_(participant, VirtualIrCallbacks(mixer, clock, used_)) {}
 
 DdsAgentIo::DdsAgentIo(dds::Participant& participant, Mailbox<wire::TrialCommand>& trial_commands)
     : status_(participant),

@@ -3,9 +3,12 @@
 //   robot_agent --id epuck-11 --body replay|sim|epuck-spi [--dds cyclonedds]
 //               [--domain N] [--config robot.yaml] [--replay FILE]
 //               [--body-opt key=value ...] [--telemetry-hz 20] [--log-level info]
+//   robot_agent calibrate-camera --frames DIR [--config robot.yaml] [--out FILE]
 //
-// Subscribes to swarm/trial only; publishes swarm/status, swarm/telemetry and
-// swarm/events. SIGINT / SIGTERM stop the motors and exit cleanly (0); a
+// Running the agent is the default (no subcommand), so the flags above work
+// as they always have. Subscribes to swarm/trial (and, for a body that is not
+// simulated, sim/virtual_ir for this robot's mixed-trial IR); publishes
+// swarm/status, swarm/telemetry and swarm/events. SIGINT / SIGTERM stop the motors and exit cleanly (0); a
 // body or loop failure leaves the agent in FAULT until signalled (exit 1).
 // See robot_agent/README.md.
 #include <unistd.h>
@@ -25,6 +28,8 @@
 #include "robot_agent/agent/agent_loop.h"
 #include "robot_agent/agent/dds_agent_io.h"
 #include "robot_agent/agent/queued_sink.h"
+#include "robot_agent/agent/virtual_ir_mixer.h"
+#include "robot_agent/camera/calibrate_camera_cli.h"
 #include "common/dds_cli.h"
 #include "common/logging.h"
 #include "common/signals.h"
@@ -48,12 +53,18 @@ int main(int argc, char** argv) {
   common::DdsCliOptions dds_options;
   double telemetry_hz = 0.0;
   std::vector<std::string> body_opts;
-  app.add_option("--id", robot_id, "robot id, e.g. epuck-11")->required();
-  app.add_option("--body", body_name, "body: " + [] {
+  // Subcommands; without one, robot_agent runs the agent (the flags below).
+  camera::AddCalibrateCameraCommand(app);
+  app.require_subcommand(0, 1);
+  // --id and --body are required to run the agent, but not with a
+  // subcommand; CLI11 cannot say "required unless a subcommand", so they are
+  // checked after parsing (same error and exit code as ->required()).
+  app.add_option("--id", robot_id, "robot id, e.g. epuck-11 (required to run)");
+  app.add_option("--body", body_name, "body (required to run): " + [] {
     std::string names;
     for (const std::string& n : body::BuiltinBodies().Names()) names += (names.empty() ? "" : "|") + n;
     return names;
-  }())->required();
+  }());
   common::AddDdsCliOptions(app, dds_options);
   app.add_option("--config", config_file, "robot.yaml: `agent:` section and the body's sections");
   app.add_option("--replay", replay_file, "replay body: the sensor script (same as --body-opt script=FILE)");
@@ -61,6 +72,10 @@ int main(int argc, char** argv) {
   app.add_option("--telemetry-hz", telemetry_hz, "telemetry rate, (0, 100] Hz (default 20, or agent.telemetry_rate_hz)");
   app.add_option("--mocap-subject", mocap_subject, "mocap subject carrying this robot's markers");
   CLI11_PARSE(app, argc, argv);
+  // A subcommand has run in its callback (a failure exits in CLI11_PARSE).
+  if (!app.get_subcommands().empty()) return 0;
+  if (robot_id.empty()) return app.exit(CLI::RequiredError("--id"));
+  if (body_name.empty()) return app.exit(CLI::RequiredError("--body"));
   common::SetupLogging("robot_agent", dds_options.log_level);
   const std::string& vendor_name = dds_options.dds;
 
@@ -128,12 +143,20 @@ int main(int argc, char** argv) {
     spdlog::info("robot_agent {} body={} dds={} domain={} telemetry={} Hz", robot_id, body->name(), vendor_name,
                  dds_options.domain, config.telemetry_rate_hz);
     agent::MonotonicClock clock;
+    // Mixed trials: a body that is not simulated adds the sim world's
+    // virtual IR for this robot to its own readings.
+    agent::VirtualIrMixer virtual_ir(robot_id);
+    std::unique_ptr<agent::DdsVirtualIrInput> virtual_ir_input;
+    if (agent::MixesVirtualIr(*body)) {
+      virtual_ir_input = std::make_unique<agent::DdsVirtualIrInput>(*participant, virtual_ir, clock);
+    }
     agent::AgentLoopOptions loop_options;
     loop_options.max_late_ns = static_cast<int64_t>(config.max_late_ms * 1e6);
-    agent::AgentLoop loop(*body, core, commands, clock, loop_options);
+    agent::AgentLoop loop(*body, core, commands, clock, loop_options, &virtual_ir);
     rc = loop.Run([] { return common::StopRequested(); });
-    spdlog::info("robot_agent {} exiting: {} overruns, {} telemetry dropped, {} DDS write failures", robot_id,
-                 loop.overruns(), sink.telemetry_dropped(), io.write_failures());
+    spdlog::info("robot_agent {} exiting: {} overruns, {} telemetry dropped, {} DDS write failures, {} virtual IR samples",
+                 robot_id, loop.overruns(), sink.telemetry_dropped(), io.write_failures(),
+                 virtual_ir_input ? virtual_ir_input->samples_used() : 0);
     if (!sink.Flush(3000)) spdlog::warn("not every sample was written before exit");
   }
   return rc;

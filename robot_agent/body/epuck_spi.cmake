@@ -9,7 +9,6 @@ add_library(swarm_epuck_body STATIC
   ${_ep}/epuck_spi_config.cpp
   ${_ep}/epuck_spi_motion.cpp
   ${_ep}/epuck_spi_body.cpp
-  ${_ep}/epuck_spi_virtual_ir.cpp
   ${_ep}/epuck_spi_factory.cpp)
 target_compile_options(swarm_epuck_body PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_epuck_body PUBLIC swarm_wire swarm_camera yaml-cpp)
@@ -22,7 +21,6 @@ swarm_add_test(epuck_body_test
     ${_ep}/epuck_spi_config_test.cpp
     ${_ep}/epuck_spi_motion_test.cpp
     ${_ep}/epuck_spi_body_test.cpp
-    ${_ep}/epuck_spi_virtual_ir_test.cpp
   LIBS swarm_epuck_body
   LABELS robot_agent)
 if(TARGET epuck_body_test)

@@ -1,10 +1,10 @@
-#include "robot_agent/body/epuck_spi_virtual_ir.h"
+#include "robot_agent/agent/virtual_ir_mixer.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-namespace swarm::body {
+namespace swarm::agent {
 namespace {
 
 TEST(CombineIr, AddsReflectedLightPerSensor) {
@@ -34,21 +34,38 @@ TEST(CombineIr, SubtractsTheSimsNoReflectorFloor) {
 }
 
 TEST(VirtualIrMixer, AppliesFreshReadingsAndDropsStaleOnes) {
-  VirtualIrMixer mixer({.max_age_ns = 200'000'000, .virtual_floor = 0});
+  VirtualIrMixer mixer("epuck-1", {.max_age_ns = 200'000'000, .virtual_floor = 0});
   const IrReadings hw{10, 10, 10, 10, 10, 10, 10, 10};
   EXPECT_EQ(mixer.Apply(hw, 0), hw);  // nothing received yet
   wire::VirtualProximity sample;
   sample.robot_id = "epuck-1";
   sample.ir = {500, 0, 0, 0, 0, 0, 0, 0};
-  mixer.Update(sample, 1'000'000'000);
+  EXPECT_TRUE(mixer.Update(sample, 1'000'000'000));
   EXPECT_EQ(mixer.Apply(hw, 1'100'000'000)[0], 510);
   EXPECT_EQ(mixer.Apply(hw, 1'200'000'000)[0], 510);  // exactly max_age: still used
   EXPECT_EQ(mixer.Apply(hw, 1'200'000'001), hw);       // stale: the virtual robot vanishes
 }
 
+TEST(VirtualIrMixer, IgnoresOtherRobotsSamples) {
+  VirtualIrMixer mixer("epuck-11");
+  const IrReadings hw{10, 10, 10, 10, 10, 10, 10, 10};
+  wire::VirtualProximity other;
+  other.robot_id = "epuck-1";
+  other.ir = {3000, 3000, 3000, 3000, 3000, 3000, 3000, 3000};
+  EXPECT_FALSE(mixer.Update(other, 0));
+  EXPECT_EQ(mixer.Apply(hw, 0), hw);
+  wire::VirtualProximity own = other;
+  own.robot_id = "epuck-11";
+  own.ir = {1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_TRUE(mixer.Update(own, 0));
+  other.robot_id = "epuck-110";
+  EXPECT_FALSE(mixer.Update(other, 1));  // does not replace the own reading
+  EXPECT_EQ(mixer.Apply(hw, 1), (IrReadings{11, 12, 13, 14, 15, 16, 17, 18}));
+}
+
 TEST(VirtualIrMixer, RejectsANonPositiveMaxAge) {
-  EXPECT_THROW(VirtualIrMixer({.max_age_ns = 0, .virtual_floor = 0}), std::invalid_argument);
+  EXPECT_THROW(VirtualIrMixer("epuck-1", {.max_age_ns = 0, .virtual_floor = 0}), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace swarm::body
+}  // namespace swarm::agent

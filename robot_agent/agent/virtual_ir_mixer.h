@@ -22,21 +22,27 @@
 // robot's own clock, not the sim's t_ns) is dropped: if the sim stops
 // publishing, the virtual robots vanish instead of freezing in place.
 //
-// For the agent (the DDS subscription lives there):
-//   on each sim/virtual_ir sample with robot_id == own id:
-//       virtual_ir.Update(sample, now_ns);
-//   each tick, after body->Exchange():
-//       frame.ir = virtual_ir.Apply(frame.ir, now_ns);
+// Only bodies that are not simulated mix virtual IR (MixesVirtualIr in
+// agent_loop.h): a sim body's world already contains the other sim robots.
+//
+// Use (DdsVirtualIrInput and AgentLoop do this):
+//   on each sim/virtual_ir sample: mixer.Update(sample, now_ns)  (other ids ignored)
+//   each tick, after body->Exchange(): frame.ir = mixer.Apply(frame.ir, now_ns)
+// with now_ns from the loop's monotonic clock on both sides.
+//
+// (Moved from body/epuck_spi_virtual_ir.h, issue 9, so that the agent core
+// links it without the e-puck body library.)
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "idl/wire_types.h"
 
-namespace swarm::body {
+namespace swarm::agent {
 
 using IrReadings = std::array<uint16_t, 8>;
 
@@ -54,17 +60,21 @@ struct VirtualIrOptions {
 // on a DDS callback thread, Apply on the control loop).
 class VirtualIrMixer {
  public:
-  explicit VirtualIrMixer(const VirtualIrOptions& options = {});
-  void Update(const wire::VirtualProximity& sample, int64_t receive_ns);
+  // `robot_id`: this robot; samples for any other robot are ignored.
+  explicit VirtualIrMixer(std::string robot_id, const VirtualIrOptions& options = {});
+  // Keeps the sample if it is for this robot (returns true); `receive_ns` on
+  // the same clock as Apply's `now_ns`.
+  bool Update(const wire::VirtualProximity& sample, int64_t receive_ns);
   // hardware readings combined with the latest virtual reading, if it is no
   // older than max_age_ns at now_ns; hardware unchanged otherwise.
   IrReadings Apply(const IrReadings& hardware, int64_t now_ns) const;
 
  private:
+  std::string robot_id_;
   VirtualIrOptions options_;
   mutable std::mutex mutex_;
   std::optional<IrReadings> latest_;
   int64_t latest_receive_ns_ = 0;
 };
 
-}  // namespace swarm::body
+}  // namespace swarm::agent

@@ -1,10 +1,11 @@
-#include "robot_agent/body/epuck_spi_virtual_ir.h"
+#include "robot_agent/agent/virtual_ir_mixer.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
-namespace swarm::body {
+namespace swarm::agent {
 
 IrReadings CombineIr(const IrReadings& hardware, const IrReadings& virtual_ir, uint16_t virtual_floor) {
   IrReadings out{};
@@ -15,17 +16,20 @@ IrReadings CombineIr(const IrReadings& hardware, const IrReadings& virtual_ir, u
   return out;
 }
 
-VirtualIrMixer::VirtualIrMixer(const VirtualIrOptions& options) : options_(options) {
+VirtualIrMixer::VirtualIrMixer(std::string robot_id, const VirtualIrOptions& options)
+    : robot_id_(std::move(robot_id)), options_(options) {
   if (options_.max_age_ns <= 0) {
     throw std::invalid_argument("VirtualIrOptions.max_age_ns = " + std::to_string(options_.max_age_ns) +
                                 ": must be > 0");
   }
 }
 
-void VirtualIrMixer::Update(const wire::VirtualProximity& sample, int64_t receive_ns) {
+bool VirtualIrMixer::Update(const wire::VirtualProximity& sample, int64_t receive_ns) {
+  if (sample.robot_id != robot_id_) return false;  // another robot's virtual IR
   std::lock_guard<std::mutex> lock(mutex_);
   latest_ = sample.ir;
   latest_receive_ns_ = receive_ns;
+  return true;
 }
 
 IrReadings VirtualIrMixer::Apply(const IrReadings& hardware, int64_t now_ns) const {
@@ -34,4 +38,4 @@ IrReadings VirtualIrMixer::Apply(const IrReadings& hardware, int64_t now_ns) con
   return CombineIr(hardware, *latest_, options_.virtual_floor);
 }
 
-}  // namespace swarm::body
+}  // namespace swarm::agent
