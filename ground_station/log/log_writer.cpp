@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <type_traits>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 #include <sqlite3.h>
@@ -20,6 +22,10 @@ int64_t SteadyNowNs() {
 }
 
 bool Finite(double v) { return std::isfinite(v); }
+
+// Telemetry and mocap rows per multi-row INSERT: one statement step per 32
+// rows instead of per row (measured: see README, recorder benchmark).
+constexpr size_t kRowsPerInsert = 32;
 
 template <typename E>
 bool InRange(E v, E last) {
@@ -106,13 +112,17 @@ class LogWriter::Impl {
     db_.Exec(schema.substr(0, marker));
     db_.Exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
     db_.Exec("COMMIT");
-    telemetry_ = db_.Prepare(
+    const char* telemetry_sql =
         "INSERT INTO telemetry(robot_id,trial_id,seq,t_ns,recv_ns,src_ns,x_m,y_m,yaw_rad,fsm_state,"
         "ir0,ir1,ir2,ir3,ir4,ir5,ir6,ir7,wheel_left_m_s,wheel_right_m_s,memory_size,memory_robot,"
-        "memory_boundary,odom_distance_m,overruns,tick) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    mocap_ = db_.Prepare(
-        "INSERT INTO mocap(subject,frame,t_ns,recv_ns,src_ns,x_m,y_m,z_m,yaw_rad,occluded,qx,qy,qz,qw) "
-        "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+        "memory_boundary,odom_distance_m,overruns,tick) VALUES";
+    const char* mocap_sql = "INSERT INTO mocap(subject,frame,t_ns,recv_ns,src_ns,x_m,y_m,z_m,yaw_rad,occluded,qx,qy,qz,qw) VALUES";
+    telemetry_ = db_.Prepare(InsertSql(telemetry_sql, kTelemetryColumns, 1));
+    telemetry_multi_ = db_.Prepare(InsertSql(telemetry_sql, kTelemetryColumns, kRowsPerInsert));
+    mocap_ = db_.Prepare(InsertSql(mocap_sql, kMocapColumns, 1));
+    mocap_multi_ = db_.Prepare(InsertSql(mocap_sql, kMocapColumns, kRowsPerInsert));
+    pending_telemetry_.reserve(kRowsPerInsert);
+    pending_mocap_.reserve(kRowsPerInsert);
     events_ = db_.Prepare(
         "INSERT INTO events(robot_id,trial_id,seq,t_ns,recv_ns,src_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,"
         "obstacle_kind,camera_class,sensor,angle_rad,memory_size,detail) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
@@ -147,34 +157,42 @@ class LogWriter::Impl {
   Database& db() { return db_; }
   const std::string& index_sql() const { return index_sql_; }
 
-  // Each returns true when the row was written.
+  // Each returns true when the row was (or, for telemetry and mocap, will be)
+  // written. Telemetry and mocap rows are validated here and inserted
+  // kRowsPerInsert at a time by one multi-row statement (FlushPending).
   bool Insert(const Sample<wire::Telemetry>& s) {
     const wire::Telemetry& m = s.msg;
     if (m.robot_id.empty() || !Finite(m.pose.x_m) || !Finite(m.pose.y_m) || !Finite(m.pose.yaw_rad) ||
         !InRange(m.fsm_state, wire::FsmState::kStopped)) {
       return false;
     }
-    Statement& q = telemetry_;
-    q.BindText(1, m.robot_id);
-    q.BindText(2, m.trial_id);
-    q.BindInt(3, m.seq);
-    q.BindInt(4, m.t_ns);
-    q.BindInt(5, s.times.recv_ns);
-    q.BindInt(6, s.times.src_ns);
-    q.BindDouble(7, m.pose.x_m);
-    q.BindDouble(8, m.pose.y_m);
-    q.BindDouble(9, m.pose.yaw_rad);
-    q.BindText(10, spec::FsmStateName(m.fsm_state));
-    for (int i = 0; i < 8; ++i) q.BindInt(11 + i, m.ir[i]);
-    q.BindDouble(19, m.wheel_left_m_s);
-    q.BindDouble(20, m.wheel_right_m_s);
-    q.BindInt(21, m.memory_size);
-    q.BindInt(22, m.memory_robot);
-    q.BindInt(23, m.memory_boundary);
-    q.BindDouble(24, m.odom_distance_m);
-    q.BindInt(25, m.overruns);
-    q.BindInt(26, static_cast<int64_t>(m.tick));
-    return Done(q);
+    pending_telemetry_.push_back(&s);
+    if (pending_telemetry_.size() == kRowsPerInsert) rejected_ += FlushRows(pending_telemetry_, telemetry_multi_, telemetry_);
+    return true;
+  }
+
+  // Binds telemetry row `s` as the row starting at parameter b + 1.
+  static void Bind(Statement& q, int b, const Sample<wire::Telemetry>& s) {
+    const wire::Telemetry& m = s.msg;
+    q.BindText(b + 1, m.robot_id);
+    q.BindText(b + 2, m.trial_id);
+    q.BindInt(b + 3, m.seq);
+    q.BindInt(b + 4, m.t_ns);
+    q.BindInt(b + 5, s.times.recv_ns);
+    q.BindInt(b + 6, s.times.src_ns);
+    q.BindDouble(b + 7, m.pose.x_m);
+    q.BindDouble(b + 8, m.pose.y_m);
+    q.BindDouble(b + 9, m.pose.yaw_rad);
+    q.BindText(b + 10, spec::FsmStateName(m.fsm_state));
+    for (int i = 0; i < 8; ++i) q.BindInt(b + 11 + i, m.ir[i]);
+    q.BindDouble(b + 19, m.wheel_left_m_s);
+    q.BindDouble(b + 20, m.wheel_right_m_s);
+    q.BindInt(b + 21, m.memory_size);
+    q.BindInt(b + 22, m.memory_robot);
+    q.BindInt(b + 23, m.memory_boundary);
+    q.BindDouble(b + 24, m.odom_distance_m);
+    q.BindInt(b + 25, m.overruns);
+    q.BindInt(b + 26, static_cast<int64_t>(m.tick));
   }
 
   bool Insert(const Sample<wire::MocapPose>& s) {
@@ -185,23 +203,47 @@ class LogWriter::Impl {
     // A valid frame must carry a valid pose; an occluded one may carry anything
     // (stored as 0 when not finite: the columns are NOT NULL).
     if (!m.occluded && !pose_ok) return false;
+    pending_mocap_.push_back(&s);
+    if (pending_mocap_.size() == kRowsPerInsert) rejected_ += FlushRows(pending_mocap_, mocap_multi_, mocap_);
+    return true;
+  }
+
+  static void Bind(Statement& q, int b, const Sample<wire::MocapPose>& s) {
+    const wire::MocapPose& m = s.msg;
+    const double qn = std::sqrt(m.qx * m.qx + m.qy * m.qy + m.qz * m.qz + m.qw * m.qw);
+    const bool pose_ok = Finite(m.x_m) && Finite(m.y_m) && Finite(m.z_m) && Finite(qn) && qn > 1e-6;
     auto v = [&](double x) { return pose_ok ? x : 0.0; };
-    Statement& q = mocap_;
-    q.BindText(1, m.subject);
-    q.BindInt(2, static_cast<int64_t>(m.frame));
-    q.BindInt(3, m.t_ns);
-    q.BindInt(4, s.times.recv_ns);
-    q.BindInt(5, s.times.src_ns);
-    q.BindDouble(6, v(m.x_m));
-    q.BindDouble(7, v(m.y_m));
-    q.BindDouble(8, v(m.z_m));
-    q.BindDouble(9, pose_ok ? YawOf(m) : 0.0);
-    q.BindInt(10, m.occluded ? 1 : 0);
-    q.BindDouble(11, v(m.qx));
-    q.BindDouble(12, v(m.qy));
-    q.BindDouble(13, v(m.qz));
-    q.BindDouble(14, pose_ok ? m.qw : 1.0);
-    return Done(q);
+    q.BindText(b + 1, m.subject);
+    q.BindInt(b + 2, static_cast<int64_t>(m.frame));
+    q.BindInt(b + 3, m.t_ns);
+    q.BindInt(b + 4, s.times.recv_ns);
+    q.BindInt(b + 5, s.times.src_ns);
+    q.BindDouble(b + 6, v(m.x_m));
+    q.BindDouble(b + 7, v(m.y_m));
+    q.BindDouble(b + 8, v(m.z_m));
+    q.BindDouble(b + 9, pose_ok ? YawOf(m) : 0.0);
+    q.BindInt(b + 10, m.occluded ? 1 : 0);
+    q.BindDouble(b + 11, v(m.qx));
+    q.BindDouble(b + 12, v(m.qy));
+    q.BindDouble(b + 13, v(m.qz));
+    q.BindDouble(b + 14, pose_ok ? m.qw : 1.0);
+  }
+
+  // Inserts the telemetry/mocap rows still pending (before COMMIT). Returns
+  // how many of the rows counted as written by Insert() SQLite rejected
+  // since the last call, per table.
+  struct Rejected {
+    int64_t telemetry = 0, mocap = 0;
+    Rejected& operator+=(const Rejected& o) {
+      telemetry += o.telemetry;
+      mocap += o.mocap;
+      return *this;
+    }
+  };
+  Rejected FlushPending() {
+    rejected_ += FlushRows(pending_telemetry_, telemetry_multi_, telemetry_);
+    rejected_ += FlushRows(pending_mocap_, mocap_multi_, mocap_);
+    return std::exchange(rejected_, Rejected{});
   }
 
   bool Insert(const Sample<wire::RobotEvent>& s) {
@@ -330,6 +372,7 @@ class LogWriter::Impl {
     return true;
   }
 
+  bool Insert(const std::unique_ptr<TrialRow>& r) { return Insert(*r); }
   bool Insert(const StartRow& r) {
     Statement q = db_.Prepare("UPDATE trial SET start_ns=?");
     q.BindInt(1, r.start_ns);
@@ -419,8 +462,56 @@ class LogWriter::Impl {
     return true;
   }
 
+  // Inserts `rows` (then clears it): all of them by the multi-row statement
+  // when there are exactly kRowsPerInsert, else (or when SQLite rejects the
+  // multi-row statement, which is atomic) one by one, so that exactly the
+  // rows SQLite refuses are left out. Returns the refused count.
+  template <typename T>
+  Rejected FlushRows(std::vector<const Sample<T>*>& rows, Statement& multi, Statement& single) {
+    int64_t refused = 0;
+    bool one_by_one = rows.size() != kRowsPerInsert;
+    if (!one_by_one) {
+      for (size_t r = 0; r < rows.size(); ++r) Bind(multi, static_cast<int>(r) * ColumnsOf<T>(), *rows[r]);
+      one_by_one = !Done(multi);
+    }
+    if (one_by_one) {
+      for (const Sample<T>* row : rows) {
+        Bind(single, 0, *row);
+        if (!Done(single)) ++refused;
+      }
+    }
+    rows.clear();
+    Rejected out;
+    (std::is_same_v<T, wire::Telemetry> ? out.telemetry : out.mocap) = refused;
+    return out;
+  }
+  template <typename T>
+  static constexpr int ColumnsOf() {
+    return std::is_same_v<T, wire::Telemetry> ? kTelemetryColumns : kMocapColumns;
+  }
+
+  // "PREFIX(?,...,?),(?,...,?)..." with `rows` tuples of `columns` parameters.
+  static std::string InsertSql(const char* prefix, int columns, int rows) {
+    std::string tuple = "(";
+    for (int c = 0; c < columns; ++c) tuple += c ? ",?" : "?";
+    tuple += ')';
+    std::string sql = prefix;
+    for (int r = 0; r < rows; ++r) {
+      if (r) sql += ',';
+      sql += tuple;
+    }
+    return sql;
+  }
+
+  static constexpr int kTelemetryColumns = 26;
+  static constexpr int kMocapColumns = 14;
+
   Database db_;
   std::string index_sql_;
+  Statement telemetry_multi_, mocap_multi_;
+  std::vector<const Sample<wire::Telemetry>*> pending_telemetry_;
+  std::vector<const Sample<wire::MocapPose>*> pending_mocap_;
+  Rejected rejected_;
   Statement telemetry_, mocap_, events_, status_, agent_seen_, slot_, lost_, commands_, coverage_, alignment_,
       metric_, stats_;
 };
@@ -455,7 +546,9 @@ void LogWriter::Append(const wire::MocapPose& s, const RecvTimes& t) { Push(Samp
 void LogWriter::Append(const wire::RobotEvent& s, const RecvTimes& t) { Push(Sample<wire::RobotEvent>{s, t}); }
 void LogWriter::Append(const wire::AgentStatus& s, const RecvTimes& t) { Push(Sample<wire::AgentStatus>{s, t}); }
 void LogWriter::Append(const wire::TrialCommand& s, const RecvTimes& t) { Push(Sample<wire::TrialCommand>{s, t}); }
-void LogWriter::WriteTrial(const TrialInfo& info, int64_t created_ns) { Push(TrialRow{info, created_ns}); }
+void LogWriter::WriteTrial(const TrialInfo& info, int64_t created_ns) {
+  Push(std::make_unique<TrialRow>(TrialRow{info, created_ns}));
+}
 void LogWriter::MarkStart(int64_t start_ns) { Push(StartRow{start_ns}); }
 void LogWriter::MarkStop(int64_t stop_ns, const std::string& reason) { Push(StopRow{stop_ns, reason}); }
 void LogWriter::WriteSlot(const std::string& robot_id, spec::SlotMode slot, const std::string& mocap_subject) {
@@ -553,6 +646,12 @@ void LogWriter::Run() {
               },
               row);
         }
+        const Impl::Rejected rejected = impl_->FlushPending();
+        delta.telemetry.written -= rejected.telemetry;
+        delta.telemetry.malformed += rejected.telemetry;
+        delta.mocap.written -= rejected.mocap;
+        delta.mocap.malformed += rejected.mocap;
+        written -= rejected.telemetry + rejected.mocap;
         WriterStats total;
         {
           std::lock_guard<std::mutex> lock(mutex_);

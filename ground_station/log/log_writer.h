@@ -136,8 +136,11 @@ class LogWriter {
   struct MetricRow { std::string name; std::string robot_id; double value; int64_t recv_ns; };
   template <typename T>
   struct Sample { T msg; RecvTimes times; };
+  // TrialRow is boxed: it is several times larger than a sample, and every
+  // queued row takes the size of the largest alternative.
   using Row = std::variant<Sample<wire::Telemetry>, Sample<wire::MocapPose>, Sample<wire::RobotEvent>,
-                           Sample<wire::AgentStatus>, Sample<wire::TrialCommand>, TrialRow, StartRow, StopRow,
+                           Sample<wire::AgentStatus>, Sample<wire::TrialCommand>, std::unique_ptr<TrialRow>,
+                           StartRow, StopRow,
                            SlotRow, LostRow, CoverageRow, AlignmentRow, MetricRow>;
   class Impl;
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -233,6 +234,49 @@ TEST(LogWriter, BatchesManyRowsIntoFewTransactions) {
   EXPECT_GE(stats.commits, 1);
   LogReader reader(tmp.path());
   EXPECT_EQ(reader.Count("telemetry"), 20000);
+}
+
+// Telemetry and mocap go 32 rows to one INSERT; a row SQLite refuses (here a
+// trigger stands in for any constraint) must cost only that row, inside a
+// full 32-row statement as well as in the single-row remainder.
+TEST(LogWriter, ARowSqliteRefusesInAMultiRowInsertCostsOnlyThatRow) {
+  TempLog tmp("multirow");
+  { LogWriter writer({tmp.path()}); }
+  {
+    Database db(tmp.path(), Database::Mode::kReadWriteCreate);
+    db.Exec("CREATE TRIGGER refuse_t BEFORE INSERT ON telemetry WHEN NEW.seq IN (40, 97) "
+            "BEGIN SELECT RAISE(ABORT, 'refused'); END");
+    db.Exec("CREATE TRIGGER refuse_m BEFORE INSERT ON mocap WHEN NEW.frame = 5 "
+            "BEGIN SELECT RAISE(ABORT, 'refused'); END");
+  }
+  WriterStats stats;
+  {
+    LogWriter writer({tmp.path()});
+    for (uint32_t i = 0; i < 100; ++i) {
+      writer.Append(MakeTelemetry("r1", i), {i, 0});
+      writer.Append(MakeMocap("s1", i), {i, 0});
+    }
+    writer.Flush();
+    stats = writer.stats();
+  }
+  EXPECT_EQ(stats.telemetry.received, 100);
+  EXPECT_EQ(stats.telemetry.written, 98);
+  EXPECT_EQ(stats.telemetry.malformed, 2);
+  EXPECT_EQ(stats.mocap.written, 99);
+  EXPECT_EQ(stats.mocap.malformed, 1);
+  Database db(tmp.path(), Database::Mode::kReadOnly);
+  std::vector<int64_t> seqs;
+  Statement q = db.Prepare("SELECT seq FROM telemetry ORDER BY id");
+  while (q.Step()) seqs.push_back(q.ColumnInt(0));
+  std::vector<int64_t> expected;
+  for (int64_t i = 0; i < 100; ++i) {
+    if (i != 40 && i != 97) expected.push_back(i);
+  }
+  EXPECT_EQ(seqs, expected);  // arrival order kept, nothing duplicated
+  Statement m = db.Prepare("SELECT COUNT(*), SUM(frame = 5) FROM mocap");
+  ASSERT_TRUE(m.Step());
+  EXPECT_EQ(m.ColumnInt(0), 99);
+  EXPECT_EQ(m.ColumnInt(1), 0);
 }
 
 TEST(LogWriter, RowsBecomeVisibleToAReaderWithoutFlushOrClose) {
