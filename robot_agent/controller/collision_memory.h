@@ -63,6 +63,23 @@ class CollisionMemory {
   double range_m_;
   int64_t memory_ticks_;
   std::vector<MemoryPoint> points_;
+  // Indices into points_, ascending, of the points Update() can still change
+  // (not escaped, or counting down). Escaped boundary points, which pile up
+  // over a trial, are never visited again.
+  std::vector<size_t> active_;
+  // Count() of the two kinds it is asked for every telemetry sample (modulo
+  // 2^16, as Count() is).
+  uint16_t robot_count_ = 0;
+  uint16_t boundary_count_ = 0;
+  // FindBanned's proof of "nothing near": every point it may return lies
+  // farther than range + clear_slack_m_ from (clear_x_m_, clear_y_m_), so a
+  // query within clear_slack_m_ of there finds nothing without a scan.
+  // Valid until a point escapes or is added (mutable: a cache of a const query).
+  mutable bool clear_valid_ = false;
+  mutable bool clear_include_boundary_ = false;
+  mutable double clear_x_m_ = 0.0;
+  mutable double clear_y_m_ = 0.0;
+  mutable double clear_slack_m_ = 0.0;
 };
 
 }  // namespace swarm::controller

@@ -1,5 +1,6 @@
 #include "robot_agent/controller/odometry.h"
 
+#include <bit>
 #include <cmath>
 
 #include "robot_agent/controller/angles.h"
@@ -31,18 +32,35 @@ void Odometry::Advance(double ds_m, double dyaw_rad) {
   // straight move (dyaw = 0) or a turn in place (ds = 0) it reduces to the
   // thesis's "add cos/sin of the heading" and "add 1 deg".
   double dx, dy;
+  double cos0, sin0;
+  CosSin(pose_.yaw_rad, cos0, sin0);
   if (std::abs(dyaw_rad) < 1e-12) {
-    dx = ds_m * std::cos(pose_.yaw_rad);
-    dy = ds_m * std::sin(pose_.yaw_rad);
+    dx = ds_m * cos0;
+    dy = ds_m * sin0;
   } else {
+    // The end angle is cached: it is (nearly always) the next tick's heading.
+    double cos1, sin1;
+    CosSin(pose_.yaw_rad + dyaw_rad, cos1, sin1);
     const double radius = ds_m / dyaw_rad;
-    dx = radius * (std::sin(pose_.yaw_rad + dyaw_rad) - std::sin(pose_.yaw_rad));
-    dy = -radius * (std::cos(pose_.yaw_rad + dyaw_rad) - std::cos(pose_.yaw_rad));
+    dx = radius * (sin1 - sin0);
+    dy = -radius * (cos1 - cos0);
   }
   pose_.x_m += dx;
   pose_.y_m += dy;
   pose_.yaw_rad = WrapToPi(pose_.yaw_rad + dyaw_rad);
   distance_m_ += std::abs(ds_m);
+}
+
+void Odometry::CosSin(double angle_rad, double& cos_out, double& sin_out) {
+  // Keyed on the bits, not ==: -0.0 and 0.0 have different sines.
+  const uint64_t bits = std::bit_cast<uint64_t>(angle_rad);
+  if (bits != trig_angle_bits_) {
+    trig_angle_bits_ = bits;
+    trig_cos_ = std::cos(angle_rad);
+    trig_sin_ = std::sin(angle_rad);
+  }
+  cos_out = trig_cos_;
+  sin_out = trig_sin_;
 }
 
 }  // namespace swarm::controller

@@ -35,6 +35,9 @@ class Odometry {
 
  private:
   void Advance(double ds_m, double dyaw_rad);
+  // cos/sin of an angle, remembered for the last angle asked: a straight move
+  // keeps the heading bit for bit, so most ticks need no trigonometry.
+  void CosSin(double angle_rad, double& cos_out, double& sin_out);
 
   double axle_m_;
   double wheel_radius_m_;
@@ -42,6 +45,9 @@ class Odometry {
   wire::Pose2D pose_;
   double distance_m_ = 0.0;
   std::optional<std::array<int32_t, 2>> last_steps_;
+  uint64_t trig_angle_bits_ = 0;  // bit pattern of the cached angle (0.0)
+  double trig_cos_ = 1.0;         // cos(0.0)
+  double trig_sin_ = 0.0;         // sin(0.0)
 };
 
 }  // namespace swarm::controller
