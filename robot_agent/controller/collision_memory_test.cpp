@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <optional>
+
 #include "robot_agent/controller/angles.h"
+#include "robot_agent/controller/rng.h"
 
 namespace swarm::controller {
 namespace {
@@ -128,6 +134,68 @@ TEST(CollisionMemory, BoundaryPointsAreBannedOnlyWhenSelected) {
   memory.Update(1.0, 0.0);
   EXPECT_FALSE(memory.FindBanned({0.1, 0.0, kPi}, false));  // thesis text: robot points only
   EXPECT_TRUE(memory.FindBanned({0.1, 0.0, kPi}, true));    // appendix code
+}
+
+// The plain full scans the memory's shortcuts (active list, counters, the
+// FindBanned clear radius) must agree with, bit for bit.
+std::optional<BannedHit> ReferenceBanned(const std::vector<MemoryPoint>& points, double range,
+                                         const wire::Pose2D& pose, bool include_boundary) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const MemoryPoint& p = points[i];
+    if (!p.escaped || (p.kind == ObstacleKind::kBoundary && !include_boundary)) continue;
+    const double distance = std::hypot(p.x_m - pose.x_m, p.y_m - pose.y_m);
+    if (distance > range) continue;
+    const double bearing = WrapToPi(std::atan2(p.y_m - pose.y_m, p.x_m - pose.x_m) - pose.yaw_rad);
+    if (std::abs(bearing) >= kPi / 2.0) continue;
+    return BannedHit{i, bearing, distance};
+  }
+  return std::nullopt;
+}
+
+TEST(CollisionMemory, ShortcutsAgreeWithFullScansOnARandomWalk) {
+  CollisionMemory memory(kRange, 300);
+  Rng rng(7);
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  int hits = 0;
+  for (int t = 0; t < 200000; ++t) {
+    if (t % 500 == 0) yaw = rng.Uniform(-kPi, kPi);
+    x = std::clamp(x + 0.003 * std::cos(yaw), -0.5, 0.5);
+    y = std::clamp(y + 0.003 * std::sin(yaw), -0.5, 0.5);
+    if (t % 97 == 0) {
+      memory.Add(x + rng.Uniform(-0.1, 0.1), y + rng.Uniform(-0.1, 0.1),
+                 t % 3 == 0 ? ObstacleKind::kBoundary : ObstacleKind::kRobot);
+    }
+    memory.Update(x, y);
+    const wire::Pose2D pose{x, y, yaw};
+    for (const bool boundary : {false, true}) {
+      const std::optional<BannedHit> got = memory.FindBanned(pose, boundary);
+      const std::optional<BannedHit> want = ReferenceBanned(memory.points(), kRange, pose, boundary);
+      ASSERT_EQ(got.has_value(), want.has_value()) << "tick " << t;
+      if (got) {
+        ++hits;
+        EXPECT_EQ(got->index, want->index);
+        EXPECT_EQ(got->bearing_rad, want->bearing_rad);
+        EXPECT_EQ(got->distance_m, want->distance_m);
+      }
+    }
+    uint16_t robots = 0, boundaries = 0;
+    for (const MemoryPoint& p : memory.points()) {
+      robots += p.kind == ObstacleKind::kRobot ? 1 : 0;
+      boundaries += p.kind == ObstacleKind::kBoundary ? 1 : 0;
+    }
+    ASSERT_EQ(memory.Count(ObstacleKind::kRobot), robots);
+    ASSERT_EQ(memory.Count(ObstacleKind::kBoundary), boundaries);
+  }
+  EXPECT_GT(hits, 100);  // the walk does run into remembered points
+}
+
+TEST(WrapToPi, FastPathGivesTheFmodBits) {
+  for (const double a : {0.0, -0.0, 1.0, -1.0, 3.0, -3.0, kPi, -kPi, 3.2, -3.2, 7.0, -7.0, 1e-300, 100.0}) {
+    double ref = std::fmod(a + kPi, 2.0 * kPi);
+    if (ref < 0.0) ref += 2.0 * kPi;
+    ref -= kPi;
+    EXPECT_EQ(std::bit_cast<uint64_t>(WrapToPi(a)), std::bit_cast<uint64_t>(ref)) << a;
+  }
 }
 
 }  // namespace
