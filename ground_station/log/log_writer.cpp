@@ -98,6 +98,12 @@ class LogWriter::Impl {
     db_.Exec("PRAGMA journal_mode=WAL");
     db_.Exec("PRAGMA synchronous=NORMAL");
     db_.Exec("PRAGMA cache_size=-65536");  // 64 MiB page cache: big batches stay in memory
+    // Checkpoint the WAL into the main file every ~64 MiB (16384 pages)
+    // instead of every 4 MiB: fewer checkpoints of pages the next batch
+    // rewrites anyway; the WAL file is truncated back to 64 MiB after one.
+    // Durability is unchanged (a commit is in the WAL either way).
+    db_.Exec("PRAGMA wal_autocheckpoint=16384");
+    db_.Exec("PRAGMA journal_size_limit=67108864");
     const int64_t version = db_.UserVersion();
     if (version > kSchemaVersion) {
       throw LogError("log '" + path + "' has schema version " + std::to_string(version) +
