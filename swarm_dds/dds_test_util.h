@@ -153,6 +153,20 @@ inline wire::BodyCommand MakeBodyCommand(int i = 0) {
   return s;
 }
 
+// Calls `fn(sample)` once per wire type with its Make*(i) sample, so every
+// backend's conversion test covers the same, complete list of types.
+template <typename Fn>
+void ForEachSample(int i, Fn&& fn) {
+  fn(MakeTrialCommand(i));
+  fn(MakeAgentStatus(i));
+  fn(MakeTelemetry(i));
+  fn(MakeRobotEvent(i));
+  fn(MakeMocapPose(i));
+  fn(MakeVirtualProximity(i));
+  fn(MakeBodySensors(i));
+  fn(MakeBodyCommand(i));
+}
+
 // Collects the samples, lost keys and liveliness changes of one Reader<T>.
 template <typename T>
 class Collector {

@@ -20,14 +20,7 @@ void ExpectRoundTrip(const Plain& in) {
 }
 
 TEST(FastDdsConvert, EveryTypeRoundTrips) {
-  ExpectRoundTrip(testing::MakeTrialCommand(3));
-  ExpectRoundTrip(testing::MakeAgentStatus(3));
-  ExpectRoundTrip(testing::MakeTelemetry(3));
-  ExpectRoundTrip(testing::MakeRobotEvent(3));
-  ExpectRoundTrip(testing::MakeMocapPose(3));
-  ExpectRoundTrip(testing::MakeVirtualProximity(3));
-  ExpectRoundTrip(testing::MakeBodySensors(3));
-  ExpectRoundTrip(testing::MakeBodyCommand(3));
+  testing::ForEachSample(3, [](const auto& sample) { ExpectRoundTrip(sample); });
 }
 
 TEST(FastDdsConvert, ControllerParamsEveryField) {
