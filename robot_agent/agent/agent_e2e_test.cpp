@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "robot_agent/body/replay_body.h"
+#include "robot_agent/agent/e2e_test_observer.h"
 #include "robot_agent/controller/controller.h"
 #include "swarm_dds/participant.h"
 
@@ -33,32 +34,8 @@ using namespace std::chrono_literals;
 
 const std::string kScript = std::string(ROBOT_AGENT_TESTDATA_DIR) + "/golden_script.txt";
 
-// Collects everything the agent publishes.
-struct Observer {
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<wire::AgentStatus> status;
-  std::vector<wire::Telemetry> telemetry;
-  std::vector<wire::RobotEvent> events;
-
-  template <typename Pred>
-  bool WaitFor(Pred pred, std::chrono::milliseconds timeout) {
-    std::unique_lock lock(mutex);
-    return changed.wait_for(lock, timeout, [&] { return pred(); });
-  }
-  bool LastState(wire::AgentState s) { return !status.empty() && status.back().state == s; }
-};
-
-template <typename T>
-dds::ReaderCallbacks<T> Collect(Observer& o, std::vector<T> Observer::*field) {
-  dds::ReaderCallbacks<T> cb;
-  cb.on_sample = [&o, field](const T& sample, const dds::SampleInfo&) {
-    std::lock_guard lock(o.mutex);
-    (o.*field).push_back(sample);
-    o.changed.notify_all();
-  };
-  return cb;
-}
+using testing::Collect;
+using testing::Observer;
 
 pid_t Spawn(const std::vector<std::string>& args) {
   std::vector<char*> argv;

@@ -30,6 +30,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "robot_agent/agent/e2e_test_observer.h"
 #include "robot_agent/camera/camera_config.h"
 #include "robot_agent/camera/synthetic_frames.h"
 #include "swarm_dds/participant.h"
@@ -111,30 +112,8 @@ constexpr Ir kOwnVirtual{100, 0, 5, 0, 0, 0, 0, 1};              // for epuck-11
 constexpr Ir kOtherVirtual{3000, 3000, 3000, 3000, 3000, 3000, 3000, 3000};  // for epuck-9: ignored
 constexpr Ir kCombined{110, 20, 35, 40, 50, 60, 70, 81};         // CombineIr(kHardware, kOwnVirtual)
 
-struct Observed {
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<wire::AgentStatus> status;
-  std::vector<wire::Telemetry> telemetry;
-
-  template <typename Pred>
-  bool WaitFor(Pred pred, std::chrono::milliseconds timeout) {
-    std::unique_lock lock(mutex);
-    return changed.wait_for(lock, timeout, [&] { return pred(); });
-  }
-  bool LastState(wire::AgentState s) { return !status.empty() && status.back().state == s; }
-};
-
-template <typename T>
-dds::ReaderCallbacks<T> Collect(Observed& o, std::vector<T> Observed::*field) {
-  dds::ReaderCallbacks<T> cb;
-  cb.on_sample = [&o, field](const T& sample, const dds::SampleInfo&) {
-    std::lock_guard lock(o.mutex);
-    (o.*field).push_back(sample);
-    o.changed.notify_all();
-  };
-  return cb;
-}
+using Observed = testing::Observer;
+using testing::Collect;
 
 std::unique_ptr<dds::Participant> MakeParticipant(const std::string& vendor, int domain) {
   dds::ParticipantOptions opts;
