@@ -21,7 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "robot_agent/body/replay_body.h"
-#include "robot_agent/agent/e2e_test_observer.h"
+#include "robot_agent/agent/e2e_test_util.h"
 #include "robot_agent/controller/controller.h"
 #include "swarm_dds/participant.h"
 
@@ -31,33 +31,16 @@ namespace swarm::agent {
 namespace {
 
 using namespace std::chrono_literals;
+using testing::Pairing;
+using testing::Spawn;
+using testing::WaitExit;
 
 const std::string kScript = std::string(ROBOT_AGENT_TESTDATA_DIR) + "/golden_script.txt";
 
 using testing::Collect;
 using testing::Observer;
 
-pid_t Spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
-}
 
-// Exit status, or -1 if it did not exit within the timeout (then it is killed).
-int WaitExit(pid_t pid, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(20ms);
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
-  return -1;
-}
 
 // The ground-station side of a test: readers of everything the agent
 // publishes and the swarm/trial writer, on one vendor and domain.
@@ -104,14 +87,7 @@ struct TestStation {
   dds::Writer<wire::TrialCommand> trial;
 };
 
-struct Pairing {
-  const char* agent_vendor;
-  const char* test_vendor;
-  int domain;
-};
 
-// Stable ctest names (gtest would print the bytes of the pointers).
-void PrintTo(const Pairing& p, std::ostream* os) { *os << p.agent_vendor << "/" << p.test_vendor << "/" << p.domain; }
 
 class AgentEndToEnd : public ::testing::TestWithParam<Pairing> {};
 

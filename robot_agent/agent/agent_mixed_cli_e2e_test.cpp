@@ -30,7 +30,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "robot_agent/agent/e2e_test_observer.h"
+#include "robot_agent/agent/e2e_test_util.h"
 #include "robot_agent/camera/camera_config.h"
 #include "robot_agent/camera/synthetic_frames.h"
 #include "swarm_dds/participant.h"
@@ -42,37 +42,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using testing::Pairing;
+using testing::Spawn;
+using testing::WaitExit;
 using Ir = std::array<uint16_t, 8>;
 
 // Spawns `args`; stdout and stderr go to `output_file` if given.
-pid_t Spawn(const std::vector<std::string>& args, const std::string& output_file = "") {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!output_file.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, output_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  }
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
-}
 
 // Exit status, or -1 if it did not exit within the timeout (then it is killed).
-int WaitExit(pid_t pid, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(20ms);
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
-  return -1;
-}
 
 // Runs `args` to completion: exit status (-1 on timeout) and its output.
 int RunToExit(const std::vector<std::string>& args, const fs::path& output_file, std::string* output = nullptr) {
@@ -180,12 +157,6 @@ struct MixedStation {
   std::thread publisher;
 };
 
-struct Pairing {
-  const char* agent_vendor;
-  const char* test_vendor;
-  int domain;
-};
-void PrintTo(const Pairing& p, std::ostream* os) { *os << p.agent_vendor << "/" << p.test_vendor << "/" << p.domain; }
 
 class MixedTrialEndToEnd : public ::testing::TestWithParam<Pairing> {};
 
