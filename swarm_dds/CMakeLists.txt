@@ -3,7 +3,7 @@
 # so no vendor header reaches application code.
 add_library(swarm_dds STATIC topics.cpp participant.cpp)
 target_compile_options(swarm_dds PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_dds PUBLIC swarm_wire Threads::Threads)
+target_link_libraries(swarm_dds PUBLIC swarm_wire Threads::Threads PRIVATE spdlog::spdlog)
 set_target_properties(swarm_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(SWARM_WITH_FASTDDS)

@@ -16,6 +16,11 @@ namespace swarm::dds::detail {
 std::unique_ptr<Participant> CreateFastDdsParticipant(const ParticipantOptions& options);
 std::unique_ptr<Participant> CreateCycloneDdsParticipant(const ParticipantOptions& options);
 
+// ParticipantOptions::socket_receive_buffer_bytes clamped to what the kernel
+// grants without privileges (net.core.rmem_max), with a warning when it
+// clamps. 0 stays 0 (vendor default).
+int64_t ReceiveBufferBytes(int64_t requested);
+
 template <typename T>
 struct TypeTag {
   using type = T;

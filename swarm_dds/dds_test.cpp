@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include "common/clock.h"
+#include "swarm_dds/backend.h"
 #include "swarm_dds/dds_test_util.h"
 #include "swarm_dds/participant.h"
 
@@ -479,6 +482,104 @@ TEST(Config, FastDdsDiscoveryServer) {
   EXPECT_TRUE(by_file.WaitForOutput("got via_server"));
   ChildProcess by_env(HelperArgs(kFast, 39, "r", "", "reader"), {{"ROS_DISCOVERY_SERVER", "127.0.0.1:" + port}});
   EXPECT_TRUE(by_env.WaitForOutput("got via_server"));
+}
+
+// --- write batching, keep-all readers, receive buffers ----------------------
+
+// A write-batching writer process sends bursts of 200 samples of one robot
+// (beyond the topic's keep-last 16), several per datagram; a keep-all reader
+// gets a whole burst, in order. Fails if Flush() does not send, if
+// batched datagrams do not decode, or if the reader history drops samples.
+void ExpectBatchedBurstWhole(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  constexpr uint32_t kCount = 200;  // > the topic depth (16), <= kBatchingWriterDepth
+  auto r = Make(reader_vendor, domain, "recorder");
+  ReaderOptions keep_all;
+  keep_all.keep_all = true;
+  Collector<wire::Telemetry> telemetry(*r, keep_all);
+  std::vector<std::string> args = HelperArgs(writer_vendor, domain, "bursty", "", "burst");
+  args.insert(args.end(), {"--count", std::to_string(kCount), "--lifetime-s", "60"});
+  ChildProcess child(args);
+  // Some burst (the first may be cut while discovery completes) is whole.
+  std::string whole;
+  const bool got = telemetry.WaitUntil([&] {
+    const auto& samples = telemetry.samples_locked();
+    std::string burst;
+    uint32_t next = 1;
+    for (const wire::Telemetry& t : samples) {
+      if (t.trial_id != burst) {
+        burst = t.trial_id;
+        next = 1;
+      }
+      next = t.seq == next ? next + 1 : kCount + 2;  // a gap spoils the burst
+      if (next == kCount + 1) {
+        whole = burst;
+        return true;
+      }
+    }
+    return false;
+  }, 60s);
+  EXPECT_TRUE(got) << "no burst of " << kCount << " arrived whole; got " << telemetry.samples().size() << " samples";
+}
+
+TEST(WriteBatching, BurstArrivesWholeCyclone) { ExpectBatchedBurstWhole(kCyclone, kCyclone, 28); }
+TEST(WriteBatching, BurstArrivesWholeFastDds) { ExpectBatchedBurstWhole(kFast, kFast, 29); }
+TEST(WriteBatching, BurstArrivesWholeCycloneToFastDds) { ExpectBatchedBurstWhole(kCyclone, kFast, 37); }
+
+// The UDP sockets a participant opens to receive get the asked buffer
+// (clamped to net.core.rmem_max; Linux reports twice the size set).
+std::vector<int> UdpSocketBuffers() {
+  std::vector<int> sizes;
+  for (int fd = 0; fd < 4096; ++fd) {
+    int type = 0;
+    socklen_t len = sizeof(type);
+    if (getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &len) != 0 || type != SOCK_DGRAM) continue;
+    int size = 0;
+    len = sizeof(size);
+    if (getsockopt(fd, SOL_SOCKET, SO_RCVBUF, &size, &len) == 0) sizes.push_back(size);
+  }
+  return sizes;
+}
+
+void ExpectReceiveBufferApplied(Vendor vendor, int domain) {
+  int64_t rmem_max = 0;
+  std::ifstream("/proc/sys/net/core/rmem_max") >> rmem_max;
+  ASSERT_GT(rmem_max, 0);
+  // An odd size no default produces, within the cap.
+  const int64_t asked = std::min<int64_t>(rmem_max, 1'500'000) - 4096;
+  ParticipantOptions options;
+  options.vendor = vendor;
+  options.domain_id = domain;
+  options.socket_receive_buffer_bytes = asked;
+  const std::vector<int> before = UdpSocketBuffers();
+  auto p = Participant::Create(options);
+  const std::vector<int> after = UdpSocketBuffers();
+  const auto with_asked = [&](const std::vector<int>& v) {
+    return std::count(v.begin(), v.end(), static_cast<int>(2 * asked));
+  };
+  EXPECT_GT(with_asked(after), with_asked(before)) << "no new UDP socket with SO_RCVBUF " << 2 * asked;
+}
+
+TEST(ReceiveBuffer, FastDdsSocketsGetTheAskedSize) { ExpectReceiveBufferApplied(kFast, 38); }
+TEST(ReceiveBuffer, CycloneSocketsGetTheAskedSize) { ExpectReceiveBufferApplied(kCyclone, 38); }
+
+TEST(ReceiveBuffer, ClampedToTheKernelCap) {
+  int64_t rmem_max = 0;
+  std::ifstream("/proc/sys/net/core/rmem_max") >> rmem_max;
+  ASSERT_GT(rmem_max, 0);
+  EXPECT_EQ(detail::ReceiveBufferBytes(0), 0);
+  EXPECT_EQ(detail::ReceiveBufferBytes(rmem_max), rmem_max);
+  EXPECT_EQ(detail::ReceiveBufferBytes(rmem_max + 1), rmem_max);
+}
+
+TEST(ReceiveBuffer, BadSizeNamesTheField) {
+  ParticipantOptions options;
+  options.socket_receive_buffer_bytes = -1;
+  try {
+    Participant::Create(options);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("socket_receive_buffer_bytes"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -171,7 +171,7 @@ void ForEachSample(int i, Fn&& fn) {
 template <typename T>
 class Collector {
  public:
-  Collector(Participant& participant)
+  explicit Collector(Participant& participant, const ReaderOptions& options = {})
       : reader_(participant, ReaderCallbacks<T>{
                                  [this](const T& s, const SampleInfo& info) {
                                    std::lock_guard<std::mutex> lock(mutex_);
@@ -188,7 +188,7 @@ class Collector {
                                    std::lock_guard<std::mutex> lock(mutex_);
                                    liveliness_.push_back(c);
                                    cv_.notify_all();
-                                 }}) {}
+                                 }}, options) {}
 
   // Waits until `pred(*this)` holds (checked under the lock) or the timeout.
   template <typename Pred>

@@ -33,6 +33,24 @@ struct ParticipantOptions {
   int domain_id = 0;           // 0..232
   std::string name;            // participant name shown by DDS tools
   std::string config_file;     // optional vendor XML (Fast DDS profiles / Cyclone config); empty = env/defaults
+  // Kernel receive buffer asked for the participant's UDP sockets, bytes.
+  // Samples that arrive while the receive thread is busy wait here; when it
+  // is full the kernel drops datagrams (RcvbufErrors in /proc/net/snmp), so
+  // a best-effort burst is lost. Linux caps it at net.core.rmem_max (raising
+  // that needs root: `sysctl -w net.core.rmem_max=...`); a larger request is
+  // clamped to the cap with a warning. A vendor config that sets the buffer
+  // itself wins. 0 = the vendor default (Fast DDS: net.core.rmem_default,
+  // ~208 KiB; Cyclone: 1 MiB).
+  int64_t socket_receive_buffer_bytes = 4 << 20;
+  // Write batching for processes that write many samples at once (a sim
+  // tick for every robot, a mocap frame for every subject): Write() packs
+  // the sample into the writer's outgoing message and Writer::Flush() sends
+  // it, many samples per datagram. Without Flush() a sample waits until the
+  // message is full. Cyclone: one flush per writer (Internal/WriteBatch;
+  // applies to the process's domain when this participant creates it).
+  // Fast DDS 2.9 has no such mode; there it is ignored and every Write()
+  // sends at once. Off: every Write() sends at once.
+  bool write_batching = false;
 };
 
 // Metadata delivered with each sample.
@@ -57,6 +75,19 @@ struct ReaderCallbacks {
   std::function<void(const LivelinessChange&)> on_liveliness;
 };
 
+// How one reader deviates from its topic's QoS, staying compatible with the
+// topic's writers (history is not part of matching).
+struct ReaderOptions {
+  // KEEP_ALL history instead of the topic's keep-last depth: every sample
+  // that reaches this reader is handed to on_sample. With keep-last, samples
+  // of one instance that arrive together (several in one datagram from a
+  // batching writer, or a burst while the callback runs) overwrite each
+  // other beyond the depth before the callback takes them. For readers that
+  // must record everything (the ground station's recorder); the history's
+  // memory is bounded only by how fast the callback returns.
+  bool keep_all = false;
+};
+
 // --- type-erased layer implemented by each backend -------------------------
 
 class RawWriter {
@@ -67,6 +98,9 @@ class RawWriter {
   // Unregister the instance with this key (readers see it as lost).
   virtual void Unregister(const void* sample) = 0;
   virtual int MatchedReaders() const = 0;
+  // Sends what write batching holds back (see ParticipantOptions); a no-op
+  // otherwise.
+  virtual void Flush() {}
 };
 
 struct RawReaderCallbacks {
@@ -92,7 +126,8 @@ class Participant {
   virtual int domain_id() const = 0;
 
   virtual std::unique_ptr<RawWriter> CreateRawWriter(TopicId topic) = 0;
-  virtual std::unique_ptr<RawReader> CreateRawReader(TopicId topic, RawReaderCallbacks callbacks) = 0;
+  virtual std::unique_ptr<RawReader> CreateRawReader(TopicId topic, RawReaderCallbacks callbacks,
+                                                     const ReaderOptions& options) = 0;
 };
 
 // --- typed wrappers: what application code uses ----------------------------
@@ -106,6 +141,9 @@ class Writer {
   bool Write(const T& sample) { return raw_->Write(&sample); }
   void Unregister(const T& key_holder) { raw_->Unregister(&key_holder); }
   int MatchedReaders() const { return raw_->MatchedReaders(); }
+  // With ParticipantOptions::write_batching: sends the samples written since
+  // the last Flush(). A no-op without batching.
+  void Flush() { raw_->Flush(); }
 
  private:
   std::unique_ptr<RawWriter> raw_;
@@ -114,7 +152,7 @@ class Writer {
 template <typename T>
 class Reader {
  public:
-  Reader(Participant& participant, ReaderCallbacks<T> callbacks) {
+  Reader(Participant& participant, ReaderCallbacks<T> callbacks, const ReaderOptions& options = {}) {
     RawReaderCallbacks raw;
     if (callbacks.on_sample) {
       raw.on_sample = [cb = std::move(callbacks.on_sample)](const void* s, const SampleInfo& info) {
@@ -123,7 +161,7 @@ class Reader {
     }
     raw.on_instance_lost = std::move(callbacks.on_instance_lost);
     raw.on_liveliness = std::move(callbacks.on_liveliness);
-    raw_ = participant.CreateRawReader(TopicOf<T>::kId, std::move(raw));
+    raw_ = participant.CreateRawReader(TopicOf<T>::kId, std::move(raw), options);
   }
   int MatchedWriters() const { return raw_->MatchedWriters(); }
 

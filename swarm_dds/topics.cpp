@@ -64,4 +64,18 @@ const TopicInfo& Topic(TopicId id) {
   throw std::invalid_argument("swarm_dds: unknown TopicId " + std::to_string(static_cast<int>(id)));
 }
 
+QosSpec ReaderQos(TopicId id, bool keep_all) {
+  QosSpec qos = Topic(id).qos;
+  if (keep_all) qos.history = History::kKeepAll;
+  return qos;
+}
+
+QosSpec WriterQos(TopicId id, bool batching) {
+  QosSpec qos = Topic(id).qos;
+  if (batching && qos.history == History::kKeepLast && qos.depth < kBatchingWriterDepth) {
+    qos.depth = kBatchingWriterDepth;
+  }
+  return qos;
+}
+
 }  // namespace swarm::dds

@@ -49,6 +49,17 @@ struct TopicInfo {
 // The table. Rationale for each QoS is in DESIGN.md's topic table.
 const TopicInfo& Topic(TopicId id);
 
+// The QoS of a reader of `id`: the topic's, with KEEP_ALL history when
+// `keep_all` (see ReaderOptions in participant.h).
+QosSpec ReaderQos(TopicId id, bool keep_all);
+
+// The QoS of a writer of `id`: the topic's; with write batching (see
+// ParticipantOptions::write_batching) a keep-last writer keeps at least
+// kBatchingWriterDepth samples per instance, so the samples of one batch are
+// still in the history when they are sent.
+constexpr int32_t kBatchingWriterDepth = 256;
+QosSpec WriterQos(TopicId id, bool batching);
+
 // Compile-time mapping from a plain value type to its topic.
 template <typename T>
 struct TopicOf;

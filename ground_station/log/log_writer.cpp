@@ -26,6 +26,8 @@ bool Finite(double v) { return std::isfinite(v); }
 // Telemetry and mocap rows per multi-row INSERT: one statement step per 32
 // rows instead of per row (measured: see README, recorder benchmark).
 constexpr size_t kRowsPerInsert = 32;
+// A transaction checks the clock every this many rows (a row takes ~3 us).
+constexpr size_t kRowsPerTimeCheck = 256;
 
 template <typename E>
 bool InRange(E v, E last) {
@@ -628,12 +630,19 @@ void LogWriter::Run() {
       target = pushed_;
       last = closing_;
     }
-    if (!batch.empty()) {
+    // One transaction per at most max_commit_interval_ns of writing: a
+    // backlog (the queue grew while a commit ran) is split, so no
+    // transaction holds more than ~100 ms of work and a kill loses at most
+    // the rows of the transaction in progress.
+    size_t begin = 0;
+    while (begin < batch.size()) {
+      const int64_t transaction_start_ns = SteadyNowNs();
+      size_t end = begin;
       WriterStats delta;
       int64_t written = 0;
       try {
         impl_->db().Exec("BEGIN");
-        for (const Row& row : batch) {
+        while (end < batch.size()) {
           std::visit(
               [&](const auto& r) {
                 using R = std::decay_t<decltype(r)>;
@@ -650,7 +659,12 @@ void LogWriter::Run() {
                   ++(ok ? t->written : t->malformed);
                 }
               },
-              row);
+              batch[end]);
+          ++end;
+          if ((end - begin) % kRowsPerTimeCheck == 0 &&
+              SteadyNowNs() - transaction_start_ns >= options_.max_commit_interval_ns) {
+            break;
+          }
         }
         const Impl::Rejected rejected = impl_->FlushPending();
         delta.telemetry.written -= rejected.telemetry;
@@ -675,14 +689,15 @@ void LogWriter::Run() {
                                      .count());
         impl_->db().Exec("COMMIT");
       } catch (const LogError& e) {
-        spdlog::error("log: commit of {} rows failed: {}", batch.size(), e.what());
+        spdlog::error("log: commit of {} rows failed: {}", end - begin, e.what());
         try {
           impl_->db().Exec("ROLLBACK");
         } catch (const LogError&) {
         }
         written = 0;
+        if (end == begin) end = batch.size();  // BEGIN failed: give the rows up
       }
-      batch.clear();
+      begin = end;
       int64_t committed = 0;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -692,6 +707,7 @@ void LogWriter::Run() {
       }
       if (options_.on_commit) options_.on_commit(committed);
     }
+    batch.clear();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       done_ = target;

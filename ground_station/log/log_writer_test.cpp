@@ -1,8 +1,10 @@
 #include "ground_station/log/log_writer.h"
 
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -234,6 +236,48 @@ TEST(LogWriter, BatchesManyRowsIntoFewTransactions) {
   EXPECT_GE(stats.commits, 1);
   LogReader reader(tmp.path());
   EXPECT_EQ(reader.Count("telemetry"), 20000);
+}
+
+// A backlog (rows queued while a commit ran) is written in several
+// transactions, each ending once it has run max_commit_interval_ns: with a
+// 1 ns interval a transaction ends at its first clock check (every 256 rows).
+// Without the split the whole backlog would be one transaction (2 commits).
+TEST(LogWriter, SplitsABacklogIntoTransactionsOfAtMostTheInterval) {
+  TempLog tmp("backlog");
+  LogWriterOptions options{tmp.path()};
+  options.max_commit_interval_ns = 1;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool in_first_commit = false, release = false;
+  options.on_commit = [&](int64_t) {
+    std::unique_lock<std::mutex> lock(mutex);
+    if (in_first_commit) return;
+    in_first_commit = true;  // hold the writer thread while the backlog builds
+    cv.notify_all();
+    cv.wait(lock, [&] { return release; });
+  };
+  constexpr uint32_t kBacklog = 10000;
+  WriterStats stats;
+  {
+    LogWriter writer(options);
+    writer.Append(MakeTelemetry("r1", 0), {1, 0});
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      cv.wait(lock, [&] { return in_first_commit; });
+    }
+    for (uint32_t i = 1; i <= kBacklog; ++i) writer.Append(MakeTelemetry("r1", i), {i, 0});
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      release = true;
+    }
+    cv.notify_all();
+    writer.Flush();
+    stats = writer.stats();
+  }
+  EXPECT_EQ(stats.telemetry.written, kBacklog + 1);
+  EXPECT_GE(stats.commits, 1 + static_cast<int64_t>(kBacklog / 256));
+  LogReader reader(tmp.path());
+  EXPECT_EQ(reader.Count("telemetry"), kBacklog + 1);
 }
 
 // Telemetry and mocap go 32 rows to one INSERT; a row SQLite refuses (here a

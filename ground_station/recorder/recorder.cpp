@@ -28,21 +28,29 @@ struct Recorder::Readers {
 Recorder::Recorder(dds::Participant& participant, log::LogWriter* writer, RecorderObservers observers)
     : writer_(writer), observers_(std::move(observers)), readers_(std::make_unique<Readers>()) {
   // Each callback: log first (the log is the record), then observe.
+  // The sample streams are read with KEEP_ALL history: a keep-last reader
+  // would overwrite samples of one robot that arrive together (a batching
+  // writer packs several per datagram) before the callback takes them.
+  dds::ReaderOptions record_all;
+  record_all.keep_all = true;
   readers_->telemetry = std::make_unique<dds::Reader<wire::Telemetry>>(
       participant, dds::ReaderCallbacks<wire::Telemetry>{[this](const wire::Telemetry& s, const dds::SampleInfo& i) {
         if (writer_) writer_->Append(s, Times(i));
         if (observers_.on_telemetry) observers_.on_telemetry(s, i);
-      }});
+      }},
+      record_all);
   readers_->mocap = std::make_unique<dds::Reader<wire::MocapPose>>(
       participant, dds::ReaderCallbacks<wire::MocapPose>{[this](const wire::MocapPose& s, const dds::SampleInfo& i) {
         if (writer_) writer_->Append(s, Times(i));
         if (observers_.on_mocap) observers_.on_mocap(s, i);
-      }});
+      }},
+      record_all);
   readers_->events = std::make_unique<dds::Reader<wire::RobotEvent>>(
       participant, dds::ReaderCallbacks<wire::RobotEvent>{[this](const wire::RobotEvent& s, const dds::SampleInfo& i) {
         if (writer_) writer_->Append(s, Times(i));
         if (observers_.on_event) observers_.on_event(s, i);
-      }});
+      }},
+      record_all);
   readers_->trial = std::make_unique<dds::Reader<wire::TrialCommand>>(
       participant,
       dds::ReaderCallbacks<wire::TrialCommand>{[this](const wire::TrialCommand& s, const dds::SampleInfo& i) {

@@ -1,11 +1,15 @@
 // Cyclone DDS backend of the swarm_dds interface.
 //
 // Configuration: CYCLONEDDS_URI as usual, or ParticipantOptions::config_file
-// (a file path, a file:// URI or an inline <CycloneDDS> XML string), which is
-// applied to the domain with dds_create_domain before the participant joins.
+// (a file path, a file:// URI or an inline <CycloneDDS> XML string), applied
+// to the domain with dds_create_domain before the participant joins, after a
+// fragment holding the options' receive buffer and write batching (so a
+// user's file that sets them wins). A Cyclone domain is per process: the
+// first participant on a domain id configures it, later ones share it.
 #include <dds/dds.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -52,7 +56,9 @@ class CycloneWriter final : public RawWriter {
   using Gen = typename cyclone::GenOf<Plain>::Type;
 
  public:
-  CycloneWriter(dds_entity_t participant, dds_entity_t topic, const QosSpec& spec, const std::string& name) {
+  CycloneWriter(dds_entity_t participant, dds_entity_t topic, const QosSpec& spec, const std::string& name,
+                bool batching)
+      : batching_(batching) {
     CycloneQos qos(spec);
     writer_ = dds_create_writer(participant, topic, qos.get(), nullptr);
     if (writer_ < 0) throw std::runtime_error("cyclonedds: cannot create writer on " + name + ": " + Reason(writer_));
@@ -63,14 +69,21 @@ class CycloneWriter final : public RawWriter {
     Gen gen{};
     cyclone::Scratch scratch;
     cyclone::ToGen(*static_cast<const Plain*>(sample), gen, scratch);
-    return dds_write(writer_, &gen) == DDS_RETCODE_OK;
+    const bool ok = dds_write(writer_, &gen) == DDS_RETCODE_OK;
+    // The domain may batch (another participant of this process asked for
+    // it): a writer that does not batch sends at once anyway.
+    if (!batching_) dds_write_flush(writer_);
+    return ok;
   }
+
+  void Flush() override { dds_write_flush(writer_); }
 
   void Unregister(const void* sample) override {
     Gen gen{};
     cyclone::Scratch scratch;
     cyclone::ToGen(*static_cast<const Plain*>(sample), gen, scratch);
     dds_unregister_instance(writer_, &gen);
+    dds_write_flush(writer_);
   }
 
   int MatchedReaders() const override {
@@ -80,6 +93,7 @@ class CycloneWriter final : public RawWriter {
   }
 
  private:
+  bool batching_;
   dds_entity_t writer_ = 0;
 };
 
@@ -138,7 +152,8 @@ class CycloneReader final : public RawReader {
         if (infos[i].valid_data) {
           Plain plain;
           cyclone::FromGen(gen, plain);
-          keys_[infos[i].instance_handle] = KeyOf(plain);
+          auto it = keys_.find(infos[i].instance_handle);
+          if (it == keys_.end()) keys_.emplace(infos[i].instance_handle, KeyOf(plain));
           if (callbacks_.on_sample) {
             SampleInfo out;
             out.source_timestamp_ns = infos[i].source_timestamp;
@@ -169,7 +184,7 @@ class CycloneReader final : public RawReader {
   std::map<dds_instance_handle_t, std::string> keys_;  // guarded by take_mutex_
 };
 
-// Turns ParticipantOptions::config_file into the config string of dds_create_domain.
+// Turns ParticipantOptions::config_file into a config string entry.
 std::string ConfigString(const std::string& config) {
   if (config.empty() || config.front() == '<' || config.find("://") != std::string::npos) return config;
   if (!std::filesystem::exists(config)) {
@@ -178,27 +193,84 @@ std::string ConfigString(const std::string& config) {
   return "file://" + std::filesystem::absolute(config).string();
 }
 
+// The config string of dds_create_domain: the options' fragment first, then
+// the user's configuration (config_file, else CYCLONEDDS_URI), whose
+// settings override the fragment's.
+std::string DomainConfig(const ParticipantOptions& options) {
+  std::string internal;
+  const int64_t rcvbuf = ReceiveBufferBytes(options.socket_receive_buffer_bytes);
+  if (rcvbuf > 0) internal += "<SocketReceiveBufferSize min=\"" + std::to_string(rcvbuf) + "B\"/>";
+  if (options.write_batching) internal += "<WriteBatch>true</WriteBatch>";
+  std::string config;
+  if (!internal.empty()) {
+    config = "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain id=\"any\"><Internal>" + internal +
+             "</Internal></Domain></CycloneDDS>";
+  }
+  std::string user = ConfigString(options.config_file);
+  if (user.empty()) {
+    const char* env = std::getenv("CYCLONEDDS_URI");
+    if (env != nullptr) user = env;
+  }
+  if (!user.empty()) config += (config.empty() ? "" : ",") + user;
+  return config;
+}
+
+// The Cyclone domains this backend created in this process. dds_delete on a
+// domain deletes every participant in it, so a domain is deleted when the
+// last participant that uses it leaves, not by the first one to go.
+class Domains {
+ public:
+  static Domains& Get() {
+    static Domains domains;
+    return domains;
+  }
+
+  // Creates the domain with `config` unless this process already runs it
+  // (then its configuration stays in force). Throws naming the reason.
+  void Acquire(dds_domainid_t id, const std::string& config, const std::string& what) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Entry& e = entries_[id];
+    if (e.users++ > 0 || config.empty()) return;  // empty: Cyclone creates it implicitly
+    const dds_entity_t domain = dds_create_domain(id, config.c_str());
+    // PRECONDITION_NOT_MET: the domain exists already (created implicitly).
+    if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+      --e.users;
+      throw std::runtime_error("cyclonedds: cannot create domain " + std::to_string(id) + " with config '" + what +
+                               "': " + Reason(domain));
+    }
+    e.handle = domain > 0 ? domain : 0;
+  }
+
+  void Release(dds_domainid_t id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = entries_.find(id);
+    if (it == entries_.end() || --it->second.users > 0) return;
+    if (it->second.handle > 0) dds_delete(it->second.handle);
+    entries_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    int users = 0;
+    dds_entity_t handle = 0;  // 0: not ours to delete
+  };
+  std::mutex mutex_;
+  std::map<dds_domainid_t, Entry> entries_;
+};
+
 class CycloneParticipant final : public Participant {
  public:
-  explicit CycloneParticipant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+  explicit CycloneParticipant(const ParticipantOptions& options)
+      : domain_id_(options.domain_id), batching_(options.write_batching) {
     const auto domain = static_cast<dds_domainid_t>(options.domain_id);
-    if (!options.config_file.empty()) {
-      const std::string config = ConfigString(options.config_file);
-      domain_ = dds_create_domain(domain, config.c_str());
-      // PRECONDITION_NOT_MET: this process already runs the domain (another
-      // participant created it); its configuration stays in force.
-      if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET) {
-        throw std::runtime_error("cyclonedds: cannot create domain " + std::to_string(options.domain_id) +
-                                 " with config '" + options.config_file + "': " + Reason(domain_));
-      }
-      if (domain_ < 0) domain_ = 0;
-    }
+    Domains::Get().Acquire(domain, DomainConfig(options),
+                           options.config_file.empty() ? std::string("CYCLONEDDS_URI") : options.config_file);
     dds_qos_t* qos = dds_create_qos();
     if (!options.name.empty()) dds_qset_entity_name(qos, options.name.c_str());
     participant_ = dds_create_participant(domain, qos, nullptr);
     dds_delete_qos(qos);
     if (participant_ < 0) {
-      if (domain_ > 0) dds_delete(domain_);
+      Domains::Get().Release(domain);
       throw std::runtime_error("cyclonedds: cannot create a participant on domain " +
                                std::to_string(options.domain_id) + ": " + Reason(participant_) +
                                " (check CYCLONEDDS_URI / --dds-config)");
@@ -207,7 +279,7 @@ class CycloneParticipant final : public Participant {
 
   ~CycloneParticipant() override {
     dds_delete(participant_);
-    if (domain_ > 0) dds_delete(domain_);
+    Domains::Get().Release(static_cast<dds_domainid_t>(domain_id_));
   }
 
   Vendor vendor() const override { return Vendor::kCycloneDds; }
@@ -216,15 +288,16 @@ class CycloneParticipant final : public Participant {
   std::unique_ptr<RawWriter> CreateRawWriter(TopicId id) override {
     return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawWriter> {
       using Plain = typename decltype(tag)::type;
-      return std::make_unique<CycloneWriter<Plain>>(participant_, GetTopic<Plain>(id), Topic(id).qos,
-                                                    std::string(Topic(id).name));
+      return std::make_unique<CycloneWriter<Plain>>(participant_, GetTopic<Plain>(id), WriterQos(id, batching_),
+                                                    std::string(Topic(id).name), batching_);
     });
   }
 
-  std::unique_ptr<RawReader> CreateRawReader(TopicId id, RawReaderCallbacks callbacks) override {
+  std::unique_ptr<RawReader> CreateRawReader(TopicId id, RawReaderCallbacks callbacks,
+                                             const ReaderOptions& options) override {
     return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawReader> {
       using Plain = typename decltype(tag)::type;
-      return std::make_unique<CycloneReader<Plain>>(participant_, GetTopic<Plain>(id), Topic(id).qos,
+      return std::make_unique<CycloneReader<Plain>>(participant_, GetTopic<Plain>(id), ReaderQos(id, options.keep_all),
                                                     std::move(callbacks), std::string(Topic(id).name));
     });
   }
@@ -251,7 +324,7 @@ class CycloneParticipant final : public Participant {
   }
 
   int domain_id_;
-  dds_entity_t domain_ = 0;
+  bool batching_;
   dds_entity_t participant_ = 0;
   std::mutex mutex_;
   std::map<TopicId, dds_entity_t> topics_;

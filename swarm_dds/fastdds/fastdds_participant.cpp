@@ -69,9 +69,13 @@ class FastWriter final : public RawWriter {
   using Gen = typename fast::GenOf<Plain>::Type;
 
  public:
-  FastWriter(fdds::Publisher* publisher, fdds::Topic* topic, const QosSpec& spec) : publisher_(publisher) {
+  FastWriter(fdds::Publisher* publisher, fdds::Topic* topic, const QosSpec& spec, bool batching)
+      : publisher_(publisher) {
     fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
     ApplyQos(spec, qos);
+    // Write batching: the publisher's send thread sends what Write() queued,
+    // packing consecutive samples of this writer into one datagram.
+    if (batching) qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
     // Fast DDS heartbeats every 3 s by default: a sample that reached a reader
     // before that reader matched the writer would wait up to 3 s for repair
     // (Cyclone drops data from writers it has not matched yet).
@@ -137,8 +141,14 @@ class FastReader final : public RawReader, private fdds::DataReaderListener {
         Plain plain;
         fast::FromGen(gen, plain);
         {
+          // Looked up first: a copy of the key per sample costs at high rates.
           std::lock_guard<std::mutex> lock(instances_mutex_);
-          instances_[info.instance_handle] = Instance{KeyOf(plain), info.publication_handle};
+          auto it = instances_.find(info.instance_handle);
+          if (it == instances_.end()) {
+            instances_.emplace(info.instance_handle, Instance{KeyOf(plain), info.publication_handle});
+          } else if (!(it->second.writer == info.publication_handle)) {
+            it->second.writer = info.publication_handle;
+          }
         }
         if (callbacks_.on_sample) {
           SampleInfo out;
@@ -212,7 +222,8 @@ class FastReader final : public RawReader, private fdds::DataReaderListener {
 
 class FastParticipant final : public Participant {
  public:
-  explicit FastParticipant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+  explicit FastParticipant(const ParticipantOptions& options)
+      : domain_id_(options.domain_id), batching_(options.write_batching) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, once per process
     if (!options.config_file.empty()) {
@@ -228,6 +239,12 @@ class FastParticipant final : public Participant {
     factory->set_default_participant_qos(fdds::PARTICIPANT_QOS_DEFAULT);
     fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
     if (!options.name.empty()) qos.name(options.name);
+    // The builtin UDP transport's receive buffer (a profile that sets
+    // listenSocketBufferSize keeps its value).
+    if (qos.transport().listen_socket_buffer_size == 0) {
+      qos.transport().listen_socket_buffer_size =
+          static_cast<uint32_t>(ReceiveBufferBytes(options.socket_receive_buffer_bytes));
+    }
     participant_ = factory->create_participant(options.domain_id, qos);
     if (participant_ == nullptr) {
       throw std::runtime_error("fastdds: cannot create a participant on domain " +
@@ -253,14 +270,15 @@ class FastParticipant final : public Participant {
   std::unique_ptr<RawWriter> CreateRawWriter(TopicId id) override {
     return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawWriter> {
       using Plain = typename decltype(tag)::type;
-      return std::make_unique<FastWriter<Plain>>(publisher_, GetTopic<Plain>(id), Topic(id).qos);
+      return std::make_unique<FastWriter<Plain>>(publisher_, GetTopic<Plain>(id), WriterQos(id, batching_), batching_);
     });
   }
 
-  std::unique_ptr<RawReader> CreateRawReader(TopicId id, RawReaderCallbacks callbacks) override {
+  std::unique_ptr<RawReader> CreateRawReader(TopicId id, RawReaderCallbacks callbacks,
+                                             const ReaderOptions& options) override {
     return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawReader> {
       using Plain = typename decltype(tag)::type;
-      return std::make_unique<FastReader<Plain>>(subscriber_, GetTopic<Plain>(id), Topic(id).qos,
+      return std::make_unique<FastReader<Plain>>(subscriber_, GetTopic<Plain>(id), ReaderQos(id, options.keep_all),
                                                  std::move(callbacks));
     });
   }
@@ -287,6 +305,7 @@ class FastParticipant final : public Participant {
   }
 
   int domain_id_;
+  bool batching_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
