@@ -56,6 +56,22 @@ add_subdirectory(sim_agents)
 add_subdirectory(ground_station)
 add_subdirectory(vicon_bridge)
 add_subdirectory(experiments)
+
+# Link-time optimisation of the controller, the agent core and the simulated
+# world: their per-tick calls cross these libraries (world -> agent ->
+# controller), and inlining across them made the simulator ~9 % faster
+# (sim_agents/README.md "Performance"). Executables that link them run the
+# LTO step for this code only; the rest of the project is compiled normally.
+option(SWARM_LTO "Link-time optimisation of the controller and simulator libraries (Release)" ON)
+if(SWARM_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT swarm_ipo OUTPUT swarm_ipo_output LANGUAGES CXX)
+  if(swarm_ipo)
+    set_property(TARGET swarm_controller robot_agent_core swarm_sim PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "SWARM_LTO: link-time optimisation not supported here (${swarm_ipo_output})")
+  endif()
+endif()
 if(SWARM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

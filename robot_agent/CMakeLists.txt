@@ -6,7 +6,6 @@ add_library(swarm_controller STATIC
   controller/collision_memory.cpp
   controller/controller.cpp
   controller/event_text.cpp
-  controller/ir_debouncer.cpp
   controller/odometry.cpp
   controller/params.cpp
   controller/random_walk.cpp

@@ -14,6 +14,11 @@ add_library(swarm_sim STATIC
   world.cpp
 )
 target_compile_options(swarm_sim PRIVATE ${SWARM_WARNINGS})
+# The IR ray casts (world.cpp) test a robot's 8 rays side by side with
+# branch-free selects; GCC turns them into vector code only when it may
+# assume that floating-point operations do not trap and that sqrt need not
+# set errno. Neither changes a computed value (the trials stay bit-identical).
+set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 target_include_directories(swarm_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_sim PUBLIC swarm_controller robot_agent_core swarm_wire)
 

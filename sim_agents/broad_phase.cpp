@@ -64,10 +64,12 @@ void UniformGrid::BinRobots(const std::vector<Vec2>& positions, const std::vecto
   occupied_.clear();
   const size_t n = positions.size();
   next_.assign(n, -1);
+  cell_of_.assign(n, -1);
   // Insert from the last robot to the first so each list runs in index order.
   for (size_t k = n; k-- > 0;) {
     if (!active[k]) continue;
     const uint32_t c = static_cast<uint32_t>(Cell(positions[k]));
+    cell_of_[k] = static_cast<int32_t>(c);
     if (head_[c] < 0) occupied_.push_back(c);
     next_[k] = head_[c];
     head_[c] = static_cast<int32_t>(k);
@@ -76,7 +78,7 @@ void UniformGrid::BinRobots(const std::vector<Vec2>& positions, const std::vecto
 
 size_t UniformGrid::bytes() const {
   return (wall_start_.capacity() + wall_index_.capacity() + occupied_.capacity()) * sizeof(uint32_t) +
-         (head_.capacity() + next_.capacity()) * sizeof(int32_t);
+         (head_.capacity() + next_.capacity() + cell_of_.capacity()) * sizeof(int32_t);
 }
 
 }  // namespace swarm::sim

@@ -36,6 +36,8 @@ class UniformGrid {
   //   for (int32_t j = FirstRobot(cx, cy); j >= 0; j = NextRobot(j)) ...
   int32_t FirstRobot(int cx, int cy) const { return head_[cy * nx_ + cx]; }
   int32_t NextRobot(int32_t j) const { return next_[j]; }
+  // The cell robot j was binned in (-1 if it was not active).
+  int32_t BinnedCell(size_t j) const { return cell_of_[j]; }
 
   size_t bytes() const;
 
@@ -49,6 +51,7 @@ class UniformGrid {
   std::vector<uint32_t> wall_index_;
   std::vector<int32_t> head_;      // per cell: first robot, -1 = none
   std::vector<int32_t> next_;      // per robot: next robot in its cell
+  std::vector<int32_t> cell_of_;   // per robot: its cell, -1 = not binned
   std::vector<uint32_t> occupied_; // cells with robots (to clear them)
 };
 

@@ -44,29 +44,40 @@ inline double DistanceToSegment2(const Segment& s, Vec2 p) {
   return Norm2(p - ClosestPointOnSegment(s, p));
 }
 
+// Ray casts. Both are written as straight-line arithmetic and selects (no
+// branches): the IR casts run them on a robot's 8 rays side by side, where
+// the compiler turns them into vector code (sim_agents/CMakeLists.txt allows
+// that with -fno-trapping-math) and hit or miss, unpredictable per ray,
+// costs no mispredicted branch.
+
 // Distance along the ray o + t d (|d| = 1, t >= 0) to segment s, or kNoHit.
+// A ray parallel to the segment (grazing) sees nothing: t is then infinite
+// or NaN.
 inline double RaySegment(Vec2 o, Vec2 d, const Segment& s) {
   const Vec2 e = s.b - s.a;
   const double denom = Cross(d, e);
-  if (denom == 0.0) return kNoHit;  // parallel: a grazing ray sees nothing
   const Vec2 w = s.a - o;
   const double t = Cross(w, e) / denom;
-  const double u = Cross(w, d) / denom;
-  if (t < 0.0 || u < 0.0 || u > 1.0) return kNoHit;
-  return t;
+  // 0 <= u <= 1 along the segment, u = un / denom, tested without a second
+  // division: on un and denom times sign(denom) (exact).
+  const double sg = denom < 0.0 ? -1.0 : 1.0;
+  const double uns = sg * Cross(w, d);
+  double hit = t >= 0.0 ? t : kNoHit;
+  hit = uns >= 0.0 ? hit : kNoHit;
+  return uns <= sg * denom ? hit : kNoHit;
 }
 
 // Distance along the ray o + t d (|d| = 1, t >= 0) to the circle (c, r), or
 // kNoHit. A ray starting inside the circle hits at t = 0.
 inline double RayCircle(Vec2 o, Vec2 d, Vec2 c, double r) {
-  const Vec2 oc = o - c;
-  const double b = Dot(oc, d);
-  const double cc = Norm2(oc) - r * r;
-  if (cc <= 0.0) return 0.0;
-  if (b > 0.0) return kNoHit;  // pointing away
-  const double disc = b * b - cc;
-  if (disc < 0.0) return kNoHit;
-  return -b - std::sqrt(disc);
+  const Vec2 co = c - o;
+  const double ahead = Dot(co, d);          // distance to the closest approach
+  const double inside = r * r - Norm2(co);  // > 0: o is inside
+  const double disc = ahead * ahead + inside;
+  double hit = ahead - std::sqrt(disc >= 0.0 ? disc : 0.0);
+  hit = ahead >= 0.0 ? hit : kNoHit;  // pointing away
+  hit = disc >= 0.0 ? hit : kNoHit;   // passing by
+  return inside >= 0.0 ? 0.0 : hit;
 }
 
 // True if segments p1-p2 and q1-q2 properly intersect or touch.

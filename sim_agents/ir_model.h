@@ -29,19 +29,23 @@ class IrModel {
   // Farthest distance with a nonzero value, metres.
   double max_range_m() const { return max_range_m_; }
 
-  // A noisy raw reading, rounded and clamped to [0, 4095]. Uses a look-up
-  // table at 0.05 mm steps (linear between steps: exact, since every table
-  // distance is a step): this runs for every ray that hits.
+  // A noisy raw reading, rounded and clamped to [0, 4095]; 0 at or beyond
+  // max_range_m() (kNoHit included), without drawing from `rng`.
   uint16_t Sample(double distance_m, Rng& rng) const {
-    if (!(distance_m < max_range_m_)) return 0;
+    return distance_m < max_range_m_ ? SampleInRange(distance_m, rng) : 0;
+  }
+  // The same for 0 <= distance_m < max_range_m() (one draw from `rng`).
+  // Uses a look-up table at 0.05 mm steps (linear between steps: exact, since
+  // every table distance is a step), and no branches: this runs for every
+  // ray that hits.
+  uint16_t SampleInRange(double distance_m, Rng& rng) const {
     const double u = distance_m * kLutPerM;
-    const size_t k = static_cast<size_t>(u);
+    const int k = static_cast<int>(u);  // in [0, table size - 2]
     const double mean = lut_mean_[k] + (u - static_cast<double>(k)) * (lut_mean_[k + 1] - lut_mean_[k]);
-    double v = mean;
-    if (noise_scale_ > 0.0) v += mean * lut_rel_sd_[k] * rng.FastGaussian();
-    if (v <= 0.0) return 0;
-    if (v >= 4095.0) return 4095;
-    return static_cast<uint16_t>(v + 0.5);
+    double v = mean + mean * lut_rel_sd_[k] * rng.FastGaussian();  // lut_rel_sd_ holds the noise scale
+    v = v > 0.0 ? v : 0.0;
+    v = v < 4095.0 ? v : 4095.0;
+    return static_cast<uint16_t>(static_cast<int>(v + 0.5));
   }
   // The same without noise (rounded).
   uint16_t Exact(double distance_m) const;

@@ -42,13 +42,14 @@ TEST(OdometryError, DriveTickWithoutErrorsIsExact) {
 // wheel noise and loop jitter only add zero-mean scatter.
 TEST(OdometryError, ScaleRatioMatchesDrawnParameters) {
   SimSpec spec;
-  // Wide open space: the diameter ratio bends the paths into circles of a
-  // few metres; no robot may meet a wall or another robot.
-  spec.arena.width_m = 160.0;
-  spec.arena.height_m = 120.0;
+  // Wide open space: no robot may meet a wall or another robot. Each robot
+  // travels about 30 m (whatever its curvature), so starts 35 m from the
+  // walls and 63 m apart guarantee it.
+  spec.arena.width_m = 260.0;
+  spec.arena.height_m = 260.0;
   const int n = 16;
   for (int i = 0; i < n; ++i) {
-    spec.robots.push_back(testing::Robot(testing::Id(i), 15.0 + 30.0 * (i % 4), 15.0 + 30.0 * (i / 4), 0.0));
+    spec.robots.push_back(testing::Robot(testing::Id(i), 35.0 + 63.0 * (i % 4), 35.0 + 63.0 * (i / 4), 0.0));
   }
   World world(spec);
   std::vector<controller::WheelCommand> cmd(n);
@@ -66,7 +67,8 @@ TEST(OdometryError, ScaleRatioMatchesDrawnParameters) {
     // Wheel noise: sd sqrt(slip * d / 2) / d on the mean of two wheels;
     // jitter: 0.05 / sqrt(ticks); curvature of the path shortens the chord
     // slightly (true_distance is the path length, so it does not).
-    EXPECT_NEAR(ratio, predicted, 0.002 * predicted) << i << " blocked " << world.blocked_ticks(i) << " at " << world.pose(i).x_m << "," << world.pose(i).y_m;
+    ASSERT_EQ(world.blocked_ticks(i), 0u) << i << " met something at " << world.pose(i).x_m << ", " << world.pose(i).y_m;
+    EXPECT_NEAR(ratio, predicted, 0.002 * predicted) << i;
     // The believed scale (commanded / true) is what the thesis's robot sees.
     EXPECT_GT(commanded / world.true_distance_m(i), 1.05) << i;
     world.Sense(i, frame);

@@ -52,7 +52,7 @@ class Rng {
     return result;
   }
   // Uniform in [0, 1).
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  double Uniform() { return static_cast<double>(static_cast<int64_t>(Next() >> 11)) * 0x1.0p-53; }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   // Standard normal (Marsaglia polar method, second value cached).
   double Gaussian() {
@@ -73,15 +73,17 @@ class Rng {
   }
   double Gaussian(double mean, double sd) { return mean + sd * Gaussian(); }
   // Approximately standard normal, for per-tick noise: the sum of four
-  // uniforms (Irwin-Hall), scaled to unit variance. Bounded at +/-3.46 sd;
-  // about 5x cheaper than Gaussian() (no log, no sqrt, no rejection).
+  // 16-bit uniforms (Irwin-Hall) from one 64-bit draw, centred and scaled to
+  // unit variance. Bounded at +/-3.46 sd; about 8x cheaper than Gaussian()
+  // (no log, no sqrt, no rejection, one draw).
   double FastGaussian() {
     const uint64_t a = Next();
-    const uint64_t b = Next();
-    constexpr double k = 0x1.0p-32;
-    const double sum = static_cast<double>(a >> 32) + static_cast<double>(a & 0xFFFFFFFFull) +
-                       static_cast<double>(b >> 32) + static_cast<double>(b & 0xFFFFFFFFull);
-    return (sum * k - 2.0) * 1.7320508075688772;
+    // Each 16-bit part is uniform on {0, ..., 65535}; + 0.5 centres it.
+    // The sum fits in 18 bits: a signed conversion (an unsigned 64-bit one
+    // is several instructions on x86-64).
+    const auto sum = static_cast<int32_t>((a & 0xFFFFull) + ((a >> 16) & 0xFFFFull) + ((a >> 32) & 0xFFFFull) + (a >> 48));
+    constexpr double k = 0x1.0p-16;
+    return ((static_cast<double>(sum) + 2.0) * k - 2.0) * 1.7320508075688772;
   }
   bool Bernoulli(double p) { return Uniform() < p; }
 

@@ -12,6 +12,12 @@ constexpr double kPi = 3.14159265358979323846;
 // Streams of a robot's random numbers (independent, so e.g. IR noise draws
 // never shift the drive noise).
 enum Stream : uint64_t { kErrorsStream = 1, kMotionStream, kSensorStream, kCameraStream };
+
+// Nearest integer, halves away from zero (as llround, without the libm call
+// that ran twice per robot per tick). Step counts stay far inside int32.
+int32_t RoundSteps(double steps) {
+  return steps >= 0.0 ? static_cast<int32_t>(steps + 0.5) : -static_cast<int32_t>(0.5 - steps);
+}
 }  // namespace
 
 World::World(const SimSpec& spec)
@@ -20,7 +26,7 @@ World::World(const SimSpec& spec)
       ir_(spec.ir.noise_scale),
       radius_m_(spec.robot_radius_m),
       ir_reach_m_(spec.ir.ring_radius_m + ir_.max_range_m()),
-      step_len_m_(2.0 * kPi * spec.wheel_radius_m / spec.steps_per_rev),
+      steps_per_m_(spec.steps_per_rev / (2.0 * kPi * spec.wheel_radius_m)),
       camera_latency_ticks_(std::llround(spec.camera.latency_s / kTickS)) {
   // A robot's 3 x 3 cell neighbourhood must hold everything its IR, camera
   // and contacts can reach (plus a tick of motion of the neighbours).
@@ -28,6 +34,12 @@ World::World(const SimSpec& spec)
   const double cell = robot_reach + 0.005;
   const double wall_reach = std::max(ir_reach_m_, radius_m_ + spec.camera.range_m) + 0.005;
   grid_ = UniformGrid(arena_.min(), arena_.max(), cell, arena_.walls(), wall_reach);
+  // A wall farther than ir_reach_m_ from the centre, or a disc centre farther
+  // than ir_reach_m_ + r, is out of every ray's range: both are a gap of
+  // ir_reach_m_ - r. A robot's cell lists every wall within wall_reach of it
+  // and its 3 x 3 cells hold every disc centre within `cell` of it.
+  ir_gap_m_ = ir_reach_m_ - radius_m_;
+  gap_horizon_m_ = std::min(wall_reach - radius_m_, cell - 2.0 * radius_m_);
 
   const size_t n = spec.robots.size();
   pos_.resize(n);
@@ -36,13 +48,13 @@ World::World(const SimSpec& spec)
   sin_.resize(n);
   active_.assign(n, 0);
   active_sim_.assign(n, 0);
-  clearance_m_.assign(n, 0.0);
+  wall_gap_m_.assign(n, 0.0);
+  disc_gap_m_.assign(n, 0.0);
   robots_.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const RobotSpec& rs = spec.robots[i];
-    Robot r;
     Rng error_rng(StreamSeed(spec.seed, rs.id, kErrorsStream));
-    r.errors = DrawDriveErrors(spec.odometry_error, error_rng);
+    Robot r(DrawDriveErrors(spec.odometry_error, error_rng), spec);
     r.motion_rng = Rng(StreamSeed(spec.seed, rs.id, kMotionStream));
     r.sensor_rng = Rng(StreamSeed(spec.seed, rs.id, kSensorStream));
     r.camera_rng = Rng(StreamSeed(spec.seed, rs.id, kCameraStream));
@@ -63,15 +75,22 @@ void World::EnsureGrid() {
   if (!grid_dirty_) return;
   grid_.BinRobots(pos_, active_);
   grid_dirty_ = false;
+  if (external_move_m_ > 0.0) {  // real discs moved (or appeared): every disc gap shrinks
+    for (double& g : disc_gap_m_) g -= external_move_m_;
+    external_move_m_ = 0.0;
+  }
 }
 
-double World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir) {
+World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_real, std::array<uint16_t, 8>& ir) {
   ir.fill(0);
   const Vec2 p = pos_[i];
   const double reach2 = ir_reach_m_ * ir_reach_m_;
-  double wall_min2 = reach2;  // nearest wall (squared), capped at the reach
-  double disc_min2 = kNoHit;  // nearest disc centre (squared)
-  bool capped = false;
+  const double horizon_wall = gap_horizon_m_ + radius_m_;
+  const double horizon_disc = gap_horizon_m_ + 2.0 * radius_m_;
+  double wall_min2 = horizon_wall * horizon_wall;  // nearest wall (squared), capped
+  double disc_min2 = horizon_disc * horizon_disc;  // nearest disc centre (squared), capped
+  bool walls_capped = false;
+  bool discs_capped = false;
   // Candidates: walls and discs the IR of this robot can reach.
   uint32_t walls[32];
   uint32_t discs[32];
@@ -82,12 +101,12 @@ double World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint1
     const int c = grid_.Cell(p);
     for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c); ++w) {
       const double d2 = DistanceToSegment2(wall_data[*w], p);
-      if (d2 > reach2) continue;
       wall_min2 = std::min(wall_min2, d2);
+      if (d2 > reach2) continue;
       if (nw < 32) {
         walls[nw++] = *w;
       } else {
-        capped = true;
+        walls_capped = true;
       }
     }
   }
@@ -95,48 +114,76 @@ double World::CastIr(size_t i, bool with_walls, bool with_real, std::array<uint1
   const double disc_reach2 = disc_reach * disc_reach;
   const int cx = grid_.CellX(p.x);
   const int cy = grid_.CellY(p.y);
-  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
+  for (int y = std::max(0, cy - 1); with_discs && y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
     for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
       for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
         const size_t j = static_cast<size_t>(jj);
         if (j == i || (!with_real && !active_sim_[j])) continue;
         const double d2 = Norm2(pos_[j] - p);
-        if (d2 > disc_reach2) continue;
         disc_min2 = std::min(disc_min2, d2);
+        if (d2 > disc_reach2) continue;
         if (nd < 32) {
           discs[nd++] = static_cast<uint32_t>(j);
         } else {
-          capped = true;
+          discs_capped = true;
         }
       }
     }
   }
-  // Everything closer than the reach was seen, so the clearance is exact up
-  // to the reach (a robot beyond disc_reach is farther than reach - r away).
-  const double clearance =
-      capped ? 0.0
-             : std::min(std::sqrt(wall_min2) - radius_m_,
-                        std::min(ir_reach_m_, std::sqrt(std::min(disc_min2, disc_reach2)) - radius_m_) - radius_m_);
-  if (nw == 0 && nd == 0) return clearance;  // the common case: nothing in range
+  // Everything within the horizon was seen, so the gaps are exact up to it.
+  const Gaps gaps{walls_capped ? 0.0 : std::sqrt(wall_min2) - radius_m_,
+                  discs_capped ? 0.0 : std::sqrt(disc_min2) - 2.0 * radius_m_};
+  if (nw == 0 && nd == 0) return gaps;  // nothing in range
+  // The 8 rays side by side, candidates outer: the inner loops are
+  // branch-free and run as vector code.
   const double c = cos_[i];
   const double s = sin_[i];
   const double ring = spec_.ir.ring_radius_m;
-  Rng& rng = robots_[i].sensor_rng;
+  double dx[8], dy[8], ox[8], oy[8], best[8];
   for (size_t k = 0; k < 8; ++k) {
     const Vec2 b = ir_dir_body_[k];
-    const Vec2 d{c * b.x - s * b.y, s * b.x + c * b.y};
-    const Vec2 o = p + ring * d;
-    double best = kNoHit;
-    for (int w = 0; w < nw; ++w) best = std::min(best, RaySegment(o, d, wall_data[walls[w]]));
-    for (int j = 0; j < nd; ++j) best = std::min(best, RayCircle(o, d, pos_[discs[j]], radius_m_));
-    ir[k] = ir_.Sample(best, rng);
+    dx[k] = c * b.x - s * b.y;
+    dy[k] = s * b.x + c * b.y;
+    ox[k] = p.x + ring * dx[k];
+    oy[k] = p.y + ring * dy[k];
+    best[k] = kNoHit;
   }
-  return clearance;
+  for (int w = 0; w < nw; ++w) {
+    const Segment seg = wall_data[walls[w]];
+    for (size_t k = 0; k < 8; ++k) best[k] = std::min(best[k], RaySegment({ox[k], oy[k]}, {dx[k], dy[k]}, seg));
+  }
+  for (int j = 0; j < nd; ++j) {
+    const Vec2 q = pos_[discs[j]];
+    for (size_t k = 0; k < 8; ++k) {
+      best[k] = std::min(best[k], RayCircle({ox[k], oy[k]}, {dx[k], dy[k]}, q, radius_m_));
+    }
+  }
+  // Noisy readings for the rays that hit within range (the others read 0),
+  // in ray order: an index list built without branches, then one draw each.
+  int hits[8];
+  int nh = 0;
+  for (int k = 0; k < 8; ++k) {
+    hits[nh] = k;
+    nh += best[k] < ir_.max_range_m() ? 1 : 0;
+  }
+  Rng& rng = robots_[i].sensor_rng;
+  for (int h = 0; h < nh; ++h) ir[hits[h]] = ir_.SampleInRange(best[hits[h]], rng);
+  return gaps;
 }
 
 void World::Sense(size_t i, controller::SensorFrame& frame) {
   EnsureGrid();
-  clearance_m_[i] = CastIr(i, true, true, frame.ir);
+  // Scan only for what may be within IR range; nothing: what CastIr would
+  // find, without the scan.
+  const bool walls = wall_gap_m_[i] <= ir_gap_m_;
+  const bool discs = disc_gap_m_[i] <= ir_gap_m_;
+  if (walls || discs) {
+    const Gaps g = CastIr(i, walls, discs, true, frame.ir);
+    if (walls) wall_gap_m_[i] = g.wall_m;
+    if (discs) disc_gap_m_[i] = g.disc_m;
+  } else {
+    frame.ir.fill(0);
+  }
   Robot& r = robots_[i];
   frame.camera = wire::CameraClass::kNone;
   if (r.camera_pending && tick_ >= r.camera_due_tick) {
@@ -144,14 +191,13 @@ void World::Sense(size_t i, controller::SensorFrame& frame) {
     r.last_shot = r.pending_shot;
     r.camera_pending = false;
   }
-  frame.steps = std::array<int32_t, 2>{static_cast<int32_t>(std::llround(r.steps_left)),
-                                       static_cast<int32_t>(std::llround(r.steps_right))};
+  frame.steps = std::array<int32_t, 2>{RoundSteps(r.steps_left), RoundSteps(r.steps_right)};
 }
 
 std::array<uint16_t, 8> World::VirtualIr(size_t i) {
   EnsureGrid();
   std::array<uint16_t, 8> ir{};
-  if (active_[i]) CastIr(i, false, false, ir);
+  if (active_[i]) CastIr(i, false, true, false, ir);
   return ir;
 }
 
@@ -233,10 +279,8 @@ bool World::TryMove(size_t i, Vec2 target) {
   return true;
 }
 
-void World::MoveWithContacts(size_t i, Vec2 delta) {
-  const double clearance = clearance_m_[i];
-  clearance_m_[i] = 0.0;  // valid for this step only
-  if (delta.x == 0.0 && delta.y == 0.0) return;
+double World::MoveWithContacts(size_t i, Vec2 delta) {
+  if (delta.x == 0.0 && delta.y == 0.0) return 0.0;
   double len2 = Norm2(delta);
   if (len2 > kMaxStepM * kMaxStepM) {
     delta = (kMaxStepM / std::sqrt(len2)) * delta;
@@ -244,16 +288,10 @@ void World::MoveWithContacts(size_t i, Vec2 delta) {
   }
   const Vec2 p = pos_[i];
   Robot& r = robots_[i];
-  // Neighbours that moved before this robot in this tick moved at most
-  // kMaxStepM each, so a move shorter than clearance - kMaxStepM is free.
-  if (len2 < (clearance - kMaxStepM) * (clearance - kMaxStepM) && clearance > kMaxStepM) {
-    pos_[i] = p + delta;
-    r.true_distance_m += std::sqrt(len2);
-    return;
-  }
   if (TryMove(i, p + delta)) {
-    r.true_distance_m += Norm(delta);
-    return;
+    const double len = Norm(delta);
+    r.true_distance_m += len;
+    return len;
   }
   ++r.blocked_ticks;
   // Slide: drop the motion component into the nearest obstacle and retry once.
@@ -286,20 +324,22 @@ void World::MoveWithContacts(size_t i, Vec2 delta) {
     }
   }
   const double len = Norm(normal);
-  if (len <= 0.0) return;
+  if (len <= 0.0) return 0.0;
   normal = (1.0 / len) * normal;
   const double into = Dot(delta, normal);
-  if (into >= 0.0) return;
+  if (into >= 0.0) return 0.0;
   const Vec2 slide = delta - into * normal;
-  if (TryMove(i, p + slide)) r.true_distance_m += Norm(slide);
+  if (!TryMove(i, p + slide)) return 0.0;
+  const double slid = Norm(slide);
+  r.true_distance_m += slid;
+  return slid;
 }
 
 void World::Step(const std::vector<controller::WheelCommand>& commands) {
   EnsureGrid();
   const double t_s = static_cast<double>(tick_) * kTickS;
-  const OdometryErrorSpec& oe = spec_.odometry_error;
-  const double axle = spec_.axle_m;
   const size_t n = robots_.size();
+  double max_move = 0.0;  // largest move so far in this tick
   for (size_t i = 0; i < n; ++i) {
     if (!active_sim_[i]) continue;
     Robot& r = robots_[i];
@@ -309,11 +349,11 @@ void World::Step(const std::vector<controller::WheelCommand>& commands) {
       r.camera_pending = true;
       r.camera_due_tick = tick_ + static_cast<uint64_t>(std::max<int64_t>(1, camera_latency_ticks_));
     }
-    const WheelTravel w = DriveTick(r.errors, oe, cmd.left_m_s, cmd.right_m_s, t_s, kTickS, r.motion_rng);
-    r.steps_left += w.steps_left_m / step_len_m_;
-    r.steps_right += w.steps_right_m / step_len_m_;
+    const WheelTravel w = DriveTick(r.drive, cmd.left_m_s, cmd.right_m_s, t_s, kTickS, r.motion_rng);
+    r.steps_left += w.steps_left_m * steps_per_m_;
+    r.steps_right += w.steps_right_m * steps_per_m_;
     const double d = 0.5 * (w.ground_left_m + w.ground_right_m);
-    const double dyaw = (w.ground_right_m - w.ground_left_m) / (axle * r.errors.wheelbase_ratio);
+    const double dyaw = (w.ground_right_m - w.ground_left_m) * r.inv_track_m;
     // Rotate (cos, sin) by dyaw / 2 to the midpoint heading, move along it,
     // rotate by dyaw / 2 again. |dyaw| is about 0.017 rad at most per tick:
     // the series below are exact to < 1e-15 there.
@@ -338,15 +378,38 @@ void World::Step(const std::vector<controller::WheelCommand>& commands) {
     if (yaw > kPi) yaw -= 2.0 * kPi;
     if (yaw < -kPi) yaw += 2.0 * kPi;
     yaw_[i] = yaw;
-    MoveWithContacts(i, {d * cm, d * sm});
+    // The robots that moved before this one in this tick moved at most
+    // max_move each, so a move shorter than gap - max_move is free (nearly
+    // every move); others go through the contact checks.
+    // |delta| <= |d| (1 + 1e-12), as |(cm, sm)| = 1 up to rounding: a bound
+    // without the square root, which would chain every robot's move to the
+    // previous one's through max_move.
+    const Vec2 delta{d * cm, d * sm};
+    const double bound = std::fabs(d) * (1.0 + 1e-12);
+    double moved;
+    if (bound < std::min(wall_gap_m_[i], disc_gap_m_[i] - max_move) && bound <= kMaxStepM) {
+      pos_[i] = pos_[i] + delta;
+      r.true_distance_m += std::fabs(d);  // = |delta| to rounding, without a square root
+      moved = bound;
+    } else {
+      moved = MoveWithContacts(i, delta);
+    }
+    wall_gap_m_[i] -= moved;
+    disc_gap_m_[i] -= moved;
+    max_move = std::max(max_move, moved);
+    // The bins hold cells, not positions: re-bin only when a robot changed cell.
+    if (grid_.Cell(pos_[i]) != grid_.BinnedCell(i)) grid_dirty_ = true;
   }
+  // Every other body came closer by at most max_move (walls stay put).
+  for (double& g : disc_gap_m_) g -= max_move;
   ++tick_;
-  grid_dirty_ = true;
 }
 
 void World::SetExternalPose(size_t i, const wire::Pose2D& pose_W) {
   if (active_sim_[i]) return;
-  pos_[i] = {pose_W.x_m, pose_W.y_m};
+  const Vec2 p{pose_W.x_m, pose_W.y_m};
+  external_move_m_ = std::max(external_move_m_, active_[i] ? Norm(p - pos_[i]) : kNoHit);
+  pos_[i] = p;
   yaw_[i] = WrapAngle(pose_W.yaw_rad);
   cos_[i] = std::cos(yaw_[i]);
   sin_[i] = std::sin(yaw_[i]);
@@ -356,7 +419,7 @@ void World::SetExternalPose(size_t i, const wire::Pose2D& pose_W) {
 
 size_t World::bytes_per_robot() const {
   const size_t n = std::max<size_t>(1, robots_.size());
-  return sizeof(Robot) + sizeof(Vec2) + 3 * sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
+  return sizeof(Robot) + sizeof(Vec2) + 5 * sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
          grid_.bytes() / n;
 }
 

@@ -89,7 +89,11 @@ class World {
 
  private:
   struct Robot {
+    Robot(const DriveErrors& e, const SimSpec& spec)
+        : errors(e), drive(e, spec.odometry_error), inv_track_m(1.0 / (spec.axle_m * e.wheelbase_ratio)) {}
     DriveErrors errors;
+    DriveModel drive;
+    double inv_track_m;  // 1 / true wheel separation
     Rng motion_rng;
     Rng sensor_rng;
     Rng camera_rng;
@@ -104,14 +108,24 @@ class World {
   };
 
   void EnsureGrid();
+  // Free distances from a robot's body to the nearest wall and to the
+  // nearest other disc, metres (see wall_gap_m_).
+  struct Gaps {
+    double wall_m;
+    double disc_m;
+  };
   // IR of robot i against walls (if with_walls) and the discs of other
-  // robots (only simulated ones if !with_real).
-  // Also returns the clearance (see clearance_m_) when with_walls.
-  double CastIr(size_t i, bool with_walls, bool with_real, std::array<uint16_t, 8>& ir);
+  // robots (if with_discs; only simulated ones if !with_real). Returns the
+  // gaps found on the way, exact up to gap_horizon_m_ for the kinds scanned.
+  Gaps CastIr(size_t i, bool with_walls, bool with_discs, bool with_real, std::array<uint16_t, 8>& ir);
   CameraShot TakeShot(size_t i);
-  // Moves robot i by `delta` without overlap; returns the accepted fraction.
+  // Moves robot i to `target` if that overlaps nothing (or reduces an
+  // existing overlap); returns whether it moved.
   bool TryMove(size_t i, Vec2 target);
-  void MoveWithContacts(size_t i, Vec2 delta);
+  // Moves robot i by `delta` (cut to kMaxStepM), sliding along or stopping
+  // at what it touches. Returns the distance moved, metres. (Step moves a
+  // robot whose gap makes contact impossible without calling this.)
+  double MoveWithContacts(size_t i, Vec2 delta);
 
   SimSpec spec_;
   Arena arena_;
@@ -120,7 +134,7 @@ class World {
   bool grid_dirty_ = true;
   double radius_m_;
   double ir_reach_m_;     // from the centre: ring radius + IR range
-  double step_len_m_;     // nominal wheel surface per motor step
+  double steps_per_m_;    // motor steps per nominal metre of wheel surface
   int64_t camera_latency_ticks_;
   uint64_t tick_ = 0;
   std::vector<Vec2> pos_;
@@ -133,10 +147,22 @@ class World {
   std::vector<uint8_t> active_sim_;  // simulated body
   std::vector<Robot> robots_;
   std::array<Vec2, 8> ir_dir_body_;  // unit ray directions in the body frame
-  // Free distance around each robot found by its last Sense() (walls and
-  // discs), valid for the next Step() only: a move shorter than it minus
-  // what the neighbours can move meanwhile needs no contact check.
-  std::vector<double> clearance_m_;
+  // Gaps: lower bounds on the free distance between robot i's body and the
+  // nearest wall, and the nearest other disc, metres. A scan (CastIr from
+  // Sense) sets them exactly, up to gap_horizon_m_; every Step lowers both by
+  // the robot's own move, and the disc gaps also by the largest move of any
+  // robot (so they stay lower bounds without rescanning); moved real discs
+  // lower every disc gap.
+  //  - While a gap is > ir_gap_m_ no wall (disc) is within IR range: Sense
+  //    skips that scan, and the ray casts if both are (the readings would be
+  //    0, with no noise drawn): most ticks of a robot in the open.
+  //  - A move shorter than both gaps, less what the others moved earlier in
+  //    the tick for the disc gap, needs no contact check.
+  std::vector<double> wall_gap_m_;
+  std::vector<double> disc_gap_m_;
+  double ir_gap_m_;        // largest gap at which an IR ray can hit anything
+  double gap_horizon_m_;   // what the broad-phase neighbourhood sees
+  double external_move_m_ = 0.0;  // largest real-disc move since the last re-binning
 };
 
 }  // namespace swarm::sim

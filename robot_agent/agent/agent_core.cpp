@@ -89,6 +89,7 @@ AgentCore::BodyAction AgentCore::HandleCommand(const wire::TrialCommand& c) {
         return BodyAction::kStopMotors;
       }
       duration_s_ = c.duration_s;
+      ticks_to_telemetry_ = telemetry_period_ticks_;
       event_seq_ = 0;
       telemetry_seq_ = 0;
       overruns_ = 0;
@@ -124,9 +125,11 @@ controller::WheelCommand AgentCore::Tick(const controller::SensorFrame& frame, i
   const controller::StepOutput out = controller_->Step(frame);
   for (const controller::Event& e : out.events) PublishControllerEvent(e);
   const uint64_t tick = controller_->tick();
-  if (tick == 1 || static_cast<int64_t>(tick % static_cast<uint64_t>(telemetry_period_ticks_)) == 0) {
-    PublishTelemetry(frame, out);
-  }
+  // On the first tick and every telemetry period (tick % period == 0,
+  // counted down: a 64-bit division per tick showed in the sim's profile).
+  const bool period_due = --ticks_to_telemetry_ == 0;
+  if (period_due) ticks_to_telemetry_ = telemetry_period_ticks_;
+  if (tick == 1 || period_due) PublishTelemetry(frame, out);
   // Overruns reach the status too, at most once a second.
   if (overruns_ != overruns_reported_ && tick - last_status_tick_ >= 100) {
     last_status_tick_ = tick;

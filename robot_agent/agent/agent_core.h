@@ -85,6 +85,7 @@ class AgentCore {
   AgentCoreOptions options_;
   AgentSink& sink_;
   int64_t telemetry_period_ticks_;
+  int64_t ticks_to_telemetry_ = 0;  // ticks left until the next periodic telemetry
   wire::AgentState state_ = wire::AgentState::kIdle;
   bool fault_latched_ = false;
   std::string trial_id_;

@@ -14,7 +14,18 @@ inline constexpr int kBackSensorB = 4;
 
 // The sensor with the largest value >= threshold, back sensors excluded; ties
 // go to the lower sensor number. nullopt if none reaches the threshold.
-std::optional<int> WinningSensor(const std::array<uint16_t, 8>& ir, uint16_t threshold);
+// (Inline, as is Update: returned from a call, the optional went through
+// memory in a way that stalled the load after it, every tick.)
+inline std::optional<int> WinningSensor(const std::array<uint16_t, 8>& ir, uint16_t threshold) {
+  int best = -1;
+  for (int i = 0; i < 8; ++i) {
+    if (i == kBackSensorA || i == kBackSensorB) continue;
+    if (ir[i] < threshold) continue;
+    if (best < 0 || ir[i] > ir[best]) best = i;
+  }
+  if (best < 0) return std::nullopt;
+  return best;
+}
 
 // A detection counts once the same winning sensor has been seen on
 // `debounce_ticks` consecutive ticks (thesis: "another four loops" to reject
@@ -27,7 +38,24 @@ class IrDebouncer {
 
   // Feeds one tick. Returns the sensor number on the tick the detection is
   // confirmed (then the count restarts), nullopt otherwise.
-  std::optional<int> Update(const std::array<uint16_t, 8>& ir);
+  std::optional<int> Update(const std::array<uint16_t, 8>& ir) {
+    const std::optional<int> winner = WinningSensor(ir, threshold_);
+    if (!winner) {
+      Reset();
+      return std::nullopt;
+    }
+    if (*winner != candidate_) {
+      candidate_ = *winner;
+      count_ = 0;
+    }
+    ++count_;
+    if (count_ >= debounce_ticks_) {
+      const int confirmed = candidate_;
+      Reset();
+      return confirmed;
+    }
+    return std::nullopt;
+  }
   void Reset() { candidate_ = -1; count_ = 0; }
 
   // Sensor being confirmed, -1 if none; consecutive ticks seen so far.
