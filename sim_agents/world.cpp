@@ -356,13 +356,14 @@ void World::Step(const std::vector<controller::WheelCommand>& commands) {
     const double dyaw = (w.ground_right_m - w.ground_left_m) * r.inv_track_m;
     // Rotate (cos, sin) by dyaw / 2 to the midpoint heading, move along it,
     // rotate by dyaw / 2 again. |dyaw| is about 0.017 rad at most per tick:
-    // the series below are exact to < 1e-15 there.
+    // for |h| < 0.01 the series below are exact to < 1.5e-15 (the first
+    // terms left out are h^6 / 720 and h^7 / 5040).
     const double h = 0.5 * dyaw;
     double ch, sh;
-    if (std::fabs(h) < 0.05) {
+    if (std::fabs(h) < 0.01) {
       const double h2 = h * h;
-      ch = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0)));
-      sh = h * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0))));
+      ch = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0));
+      sh = h * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0)));
     } else {
       ch = std::cos(h);
       sh = std::sin(h);
