@@ -8,6 +8,7 @@
 // the number of robots, not in the number of cells).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,10 +33,22 @@ class UniformGrid {
 
   // Re-bins the robots at `positions` (only those with active[i] != 0).
   void BinRobots(const std::vector<Vec2>& positions, const std::vector<uint8_t>& active);
-  // Robots binned in cell (cx, cy) (in range), in increasing index order:
-  //   for (int32_t j = FirstRobot(cx, cy); j >= 0; j = NextRobot(j)) ...
-  int32_t FirstRobot(int cx, int cy) const { return head_[cy * nx_ + cx]; }
-  int32_t NextRobot(int32_t j) const { return next_[j]; }
+  // Calls f(j) for every robot binned in the 3 x 3 cells around p's cell
+  // (cells in row order, robots in index order) until f returns false.
+  // Returns false if f stopped it.
+  template <typename F>
+  bool ForEachRobotNear(Vec2 p, F&& f) const {
+    const int cx = CellX(p.x);
+    const int cy = CellY(p.y);
+    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
+      for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x) {
+        for (int32_t j = head_[y * nx_ + x]; j >= 0; j = next_[j]) {
+          if (!f(static_cast<size_t>(j))) return false;
+        }
+      }
+    }
+    return true;
+  }
   // The cell robot j was binned in (-1 if it was not active).
   int32_t BinnedCell(size_t j) const { return cell_of_[j]; }
 

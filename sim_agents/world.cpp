@@ -112,23 +112,19 @@ World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_
   }
   const double disc_reach = ir_reach_m_ + radius_m_;
   const double disc_reach2 = disc_reach * disc_reach;
-  const int cx = grid_.CellX(p.x);
-  const int cy = grid_.CellY(p.y);
-  for (int y = std::max(0, cy - 1); with_discs && y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
-    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
-        const size_t j = static_cast<size_t>(jj);
-        if (j == i || (!with_real && !active_sim_[j])) continue;
-        const double d2 = Norm2(pos_[j] - p);
-        disc_min2 = std::min(disc_min2, d2);
-        if (d2 > disc_reach2) continue;
-        if (nd < 32) {
-          discs[nd++] = static_cast<uint32_t>(j);
-        } else {
-          discs_capped = true;
-        }
+  if (with_discs) {
+    grid_.ForEachRobotNear(p, [&](size_t j) {
+      if (j == i || (!with_real && !active_sim_[j])) return true;
+      const double d2 = Norm2(pos_[j] - p);
+      disc_min2 = std::min(disc_min2, d2);
+      if (d2 > disc_reach2) return true;
+      if (nd < 32) {
+        discs[nd++] = static_cast<uint32_t>(j);
+      } else {
+        discs_capped = true;
       }
-    }
+      return true;
+    });
   }
   // Everything within the horizon was seen, so the gaps are exact up to it.
   const Gaps gaps{walls_capped ? 0.0 : std::sqrt(wall_min2) - radius_m_,
@@ -220,23 +216,17 @@ CameraShot World::TakeShot(size_t i) {
   }
   // Nearest robot disc (any part of it) inside the view.
   double robot = kNoHit;
-  const int cx = grid_.CellX(p.x);
-  const int cy = grid_.CellY(p.y);
-  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
-    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
-        const size_t j = static_cast<size_t>(jj);
-        if (j == i) continue;
-        const Vec2 d = pos_[j] - p;
-        const double dist = Norm(d);
-        const double surface = dist - 2.0 * radius_m_;
-        if (surface > range) continue;
-        const double bearing = std::atan2(Cross(f, d), Dot(f, d));
-        const double half_size = dist > radius_m_ ? std::asin(std::min(1.0, radius_m_ / dist)) : kPi;
-        if (std::fabs(bearing) - half_size <= half_fov) robot = std::min(robot, std::max(0.0, surface));
-      }
-    }
-  }
+  grid_.ForEachRobotNear(p, [&](size_t j) {
+    if (j == i) return true;
+    const Vec2 d = pos_[j] - p;
+    const double dist = Norm(d);
+    const double surface = dist - 2.0 * radius_m_;
+    if (surface > range) return true;
+    const double bearing = std::atan2(Cross(f, d), Dot(f, d));
+    const double half_size = dist > radius_m_ ? std::asin(std::min(1.0, radius_m_ / dist)) : kPi;
+    if (std::fabs(bearing) - half_size <= half_fov) robot = std::min(robot, std::max(0.0, surface));
+    return true;
+  });
   if (robot <= range && robot <= wall) {
     shot.truth = wire::CameraClass::kRobot;
     shot.distance_m = robot;
@@ -263,18 +253,12 @@ bool World::TryMove(size_t i, Vec2 target) {
     if (d2 < r2 && d2 < DistanceToSegment2(wall_data[*w], p)) return false;
   }
   const double contact2 = 4.0 * r2;
-  const int cx = grid_.CellX(p.x);
-  const int cy = grid_.CellY(p.y);
-  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
-    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
-        const size_t j = static_cast<size_t>(jj);
-        if (j == i) continue;
-        const double d2 = Norm2(target - pos_[j]);
-        if (d2 < contact2 && d2 < Norm2(p - pos_[j])) return false;
-      }
-    }
-  }
+  const bool free = grid_.ForEachRobotNear(p, [&](size_t j) {
+    if (j == i) return true;
+    const double d2 = Norm2(target - pos_[j]);
+    return !(d2 < contact2 && d2 < Norm2(p - pos_[j]));  // overlaps j: stop
+  });
+  if (!free) return false;
   pos_[i] = target;
   return true;
 }
@@ -308,21 +292,15 @@ double World::MoveWithContacts(size_t i, Vec2 delta) {
       normal = p - ClosestPointOnSegment(s, p);
     }
   }
-  const int cx = grid_.CellX(p.x);
-  const int cy = grid_.CellY(p.y);
-  for (int y = std::max(0, cy - 1); y <= std::min(grid_.ny() - 1, cy + 1); ++y) {
-    for (int x = std::max(0, cx - 1); x <= std::min(grid_.nx() - 1, cx + 1); ++x) {
-      for (int32_t jj = grid_.FirstRobot(x, y); jj >= 0; jj = grid_.NextRobot(jj)) {
-        const size_t j = static_cast<size_t>(jj);
-        if (j == i) continue;
-        const double d2 = Norm2(target - pos_[j]);
-        if (d2 < 4.0 * r2 && 2.0 * radius_m_ - std::sqrt(d2) > deepest) {
-          deepest = 2.0 * radius_m_ - std::sqrt(d2);
-          normal = p - pos_[j];
-        }
-      }
+  grid_.ForEachRobotNear(p, [&](size_t j) {
+    if (j == i) return true;
+    const double d2 = Norm2(target - pos_[j]);
+    if (d2 < 4.0 * r2 && 2.0 * radius_m_ - std::sqrt(d2) > deepest) {
+      deepest = 2.0 * radius_m_ - std::sqrt(d2);
+      normal = p - pos_[j];
     }
-  }
+    return true;
+  });
   const double len = Norm(normal);
   if (len <= 0.0) return 0.0;
   normal = (1.0 / len) * normal;
