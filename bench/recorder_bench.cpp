@@ -22,6 +22,8 @@
 // the host's UDP RcvbufErrors counter over the case (datagrams the kernel
 // dropped because a socket's receive buffer was full; other processes'
 // drops count too). samples_per_s = written / publishing time.
+// RECORDER_BENCH_RCVBUF_BYTES sets the recorder participant's UDP receive
+// buffer (default: swarm_dds's 4 MiB, clamped to net.core.rmem_max).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -220,7 +222,11 @@ long long RcvbufErrors() {
 int Dds(const char* self, const std::string& vendor, double rate, double seconds, int procs, int tick_ms) {
   const fs::path path = TempLog("dds");
   log::LogWriter writer({path.string()});
-  auto p = dds::Participant::Create({dds::ParseVendor(vendor), kDomain, "bench-gs", ""});
+  dds::ParticipantOptions options{dds::ParseVendor(vendor), kDomain, "bench-gs", ""};
+  // The recorder's UDP receive buffer (above net.core.rmem_max needs root to
+  // raise the cap first).
+  if (const char* bytes = std::getenv("RECORDER_BENCH_RCVBUF_BYTES")) options.socket_receive_buffer_bytes = std::atoll(bytes);
+  auto p = dds::Participant::Create(options);
   std::atomic<int64_t> received{0};
   // First seq / frame seen per source: samples before it were lost while
   // discovery completed (the recorder had not matched that writer yet).

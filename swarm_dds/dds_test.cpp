@@ -463,6 +463,16 @@ TEST(Config, UnicastPeersAcrossVendors) {
   EXPECT_TRUE(cyclone_reader.WaitForOutput("got cyclone_unicast"));
 }
 
+// The same-host, Fast DDS-only example (shared memory only, deep port queue)
+// loads and connects two Fast DDS processes.
+TEST(Config, FastDdsShmOnlyExampleConnects) {
+  const std::string shm = std::string(SWARM_DDS_CONFIG_DIR) + "/fastdds_shm_only.xml";
+  WriterProcess writer(kFast, 38, "over_shm", shm);
+  ASSERT_TRUE(writer.WaitReady());
+  ChildProcess reader(HelperArgs(kFast, 38, "r", shm, "reader"));
+  EXPECT_TRUE(reader.WaitForOutput("got over_shm"));
+}
+
 // Fast DDS through a discovery server (what `fastdds discovery` runs;
 // Debian package fastdds-tools), configured by the example XML and by
 // ROS_DISCOVERY_SERVER. The server binary is started directly: the `fastdds`
