@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace swarm::analysis {
 
@@ -18,6 +20,9 @@ void AlignmentOptions::Validate() const {
   if (min_pairs < 3) throw std::invalid_argument("alignment.min_pairs must be >= 3");
   if (!(min_extent_m > 0.0) || !std::isfinite(min_extent_m)) {
     throw std::invalid_argument("alignment.min_extent_m must be > 0");
+  }
+  if (!(scale_window_s >= 0.0) || !std::isfinite(scale_window_s)) {
+    throw std::invalid_argument("alignment.scale_window_s must be >= 0");
   }
 }
 
@@ -52,6 +57,55 @@ double PathLength(const Eigen::Matrix2Xd& p) {
   double sum = 0.0;
   for (Eigen::Index i = 1; i < p.cols(); ++i) sum += (p.col(i) - p.col(i - 1)).norm();
   return sum;
+}
+
+// Degenerate motion: the truth must spread over both principal axes
+// (2 sigma >= min_extent_m), else rotation or scale is not observable.
+// Returns why not, or "" if it does.
+std::string MotionProblem(const Eigen::Matrix2Xd& P, double min_extent_m) {
+  const Eigen::Vector2d mean = P.rowwise().mean();
+  const Eigen::Matrix2Xd Pc = P.colwise() - mean;
+  const Eigen::Matrix2d cov = Pc * Pc.transpose() / static_cast<double>(P.cols());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const double sigma_minor = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+  const double sigma_major = std::sqrt(std::max(0.0, eig.eigenvalues()(1)));
+  if (2.0 * sigma_major < min_extent_m) {
+    return "not enough motion: the robot's true positions span less than " + std::to_string(min_extent_m) + " m";
+  }
+  if (2.0 * sigma_minor < min_extent_m) return "not enough motion: the robot's true path is (nearly) a straight line";
+  return "";
+}
+
+// Median Sim(2) scale over consecutive windows of window_s (pairs at times
+// t_s), windows with too few pairs or too little motion left out.
+std::optional<double> WindowedScale(const Eigen::Matrix2Xd& P, const Eigen::Matrix2Xd& O,
+                                    const std::vector<double>& t_s, const AlignmentOptions& options,
+                                    size_t& windows) {
+  windows = 0;
+  if (options.scale_window_s <= 0.0 || t_s.empty()) return std::nullopt;
+  std::vector<double> scales;
+  size_t begin = 0;
+  while (begin < t_s.size()) {
+    size_t end = begin;
+    while (end < t_s.size() && t_s[end] < t_s[begin] + options.scale_window_s) ++end;
+    const auto first = static_cast<Eigen::Index>(begin);
+    const auto count = static_cast<Eigen::Index>(end - begin);
+    if (end - begin >= options.min_pairs) {
+      const Eigen::Matrix2Xd Pw = P.middleCols(first, count);
+      if (MotionProblem(Pw, options.min_extent_m).empty()) {
+        const Eigen::Matrix3d T = Eigen::umeyama(Pw, O.middleCols(first, count), true);
+        if (Finite(T)) scales.push_back(FromMatrix(T).scale);
+      }
+    }
+    begin = end;
+  }
+  windows = scales.size();
+  if (scales.empty()) return std::nullopt;
+  const size_t mid = scales.size() / 2;
+  std::nth_element(scales.begin(), scales.begin() + static_cast<std::ptrdiff_t>(mid), scales.end());
+  if (scales.size() % 2 == 1) return scales[mid];
+  const double upper = scales[mid];
+  return 0.5 * (upper + *std::max_element(scales.begin(), scales.begin() + static_cast<std::ptrdiff_t>(mid)));
 }
 
 }  // namespace
@@ -101,23 +155,9 @@ RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, co
     O.col(i) << odom_at[k].x_m, odom_at[k].y_m;
   }
 
-  // Degenerate motion: the truth must spread over both principal axes
-  // (2 sigma >= min_extent_m), else rotation or scale is not observable.
-  const Eigen::Vector2d mean = P.rowwise().mean();
-  const Eigen::Matrix2Xd Pc = P.colwise() - mean;
-  const Eigen::Matrix2d cov = Pc * Pc.transpose() / static_cast<double>(n);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  const double sigma_minor = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
-  const double sigma_major = std::sqrt(std::max(0.0, eig.eigenvalues()(1)));
-  if (2.0 * sigma_major < options.min_extent_m) {
+  if (std::string problem = MotionProblem(P, options.min_extent_m); !problem.empty()) {
     out.status = AlignmentStatus::kNotEnoughMotion;
-    out.detail = "not enough motion: the robot's true positions span less than " +
-                 std::to_string(options.min_extent_m) + " m";
-    return out;
-  }
-  if (2.0 * sigma_minor < options.min_extent_m) {
-    out.status = AlignmentStatus::kNotEnoughMotion;
-    out.detail = "not enough motion: the robot's true path is (nearly) a straight line";
+    out.detail = std::move(problem);
     return out;
   }
 
@@ -133,6 +173,9 @@ RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, co
   out.sim2 = FromMatrix(T_sim2);
   out.se2.scale = 1.0;
   out.scale = out.sim2.scale;
+  std::vector<double> t_s(out.pairs);
+  for (size_t k = 0; k < out.pairs; ++k) t_s[k] = 1e-9 * static_cast<double>(odom_at[k].t_ns);
+  out.scale_windowed = WindowedScale(P, O, t_s, options, out.scale_windows);
 
   const Eigen::Matrix2d R = T_se2.topLeftCorner<2, 2>();
   const Eigen::Vector2d t = T_se2.topRightCorner<2, 1>();
@@ -172,7 +215,7 @@ RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, co
   out.aligned.resize(out.pairs);
   for (Eigen::Index i = 0; i < n; ++i) {
     AlignedPair& a = out.aligned[static_cast<size_t>(i)];
-    a.t_s = 1e-9 * static_cast<double>(odom_at[static_cast<size_t>(i)].t_ns);
+    a.t_s = t_s[static_cast<size_t>(i)];
     a.truth_x_m = P(0, i);
     a.truth_y_m = P(1, i);
     a.odom_x_m = O(0, i);

@@ -54,6 +54,10 @@ TEST(AlignmentTest, ScaledAndRotatedTruthGivesScaleAndZeroSim2Error) {
   ASSERT_EQ(a.status, AlignmentStatus::kOk) << a.detail;
   ASSERT_TRUE(a.scale.has_value());
   EXPECT_NEAR(*a.scale, 1.5, 1e-9);
+  // 30 s of path: one window, the whole path.
+  ASSERT_TRUE(a.scale_windowed.has_value());
+  EXPECT_EQ(a.scale_windows, 1u);
+  EXPECT_NEAR(*a.scale_windowed, 1.5, 1e-9);
   EXPECT_NEAR(a.sim2.rotation_rad, theta, 1e-9);
   EXPECT_NEAR(*a.ate_rmse_sim2_m, 0.0, 1e-9);
   // SE(2) cannot absorb the scale: its ATE is large, the extents say 150 %.
@@ -66,6 +70,45 @@ TEST(AlignmentTest, ScaledAndRotatedTruthGivesScaleAndZeroSim2Error) {
     EXPECT_NEAR(p.sim2_x_m, p.truth_x_m, 1e-9);
     EXPECT_NEAR(p.sim2_y_m, p.truth_y_m, 1e-9);
   }
+}
+
+// Dead reckoning whose heading drifts: each truth increment is scaled by 1.5
+// and rotated by an angle growing to 3 rad over 10 minutes, then integrated
+// (what a real robot's odometry does). No single similarity maps this path
+// onto the truth, and the one Sim(2) fit's scale collapses; the 60 s windows
+// each see a near-similarity with s = 1.5.
+TEST(AlignmentTest, WindowedScaleSeesTheSelfScaleThroughHeadingDrift) {
+  std::vector<TimedPose> truth;
+  const int loops = 20;  // 20 x 30 s
+  for (int l = 0; l < loops; ++l) {
+    for (const TimedPose& p : TruthPath()) truth.push_back({p.t_ns + l * 30'000 * kMs, p.x_m, p.y_m, p.yaw_rad});
+  }
+  PoseTrack odom;
+  double x = 0.0, y = 0.0;
+  const double t_end_s = 1e-9 * static_cast<double>(truth.back().t_ns);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0) {
+      const double theta = 3.0 * 1e-9 * static_cast<double>(truth[i].t_ns) / t_end_s;
+      const double dx = truth[i].x_m - truth[i - 1].x_m, dy = truth[i].y_m - truth[i - 1].y_m;
+      x += 1.5 * (std::cos(theta) * dx - std::sin(theta) * dy);
+      y += 1.5 * (std::sin(theta) * dx + std::cos(theta) * dy);
+    }
+    odom.Add({truth[i].t_ns, x, y, 0.0});
+  }
+  odom.Sort();
+  const RobotAlignment a = AlignRobot("r1", odom, Track(truth), AlignmentOptions{});
+  ASSERT_EQ(a.status, AlignmentStatus::kOk) << a.detail;
+  ASSERT_TRUE(a.scale_windowed.has_value());
+  EXPECT_EQ(a.scale_windows, 10u);
+  EXPECT_NEAR(*a.scale_windowed, 1.5, 0.03);
+  EXPECT_LT(*a.scale, 1.0);  // the whole-trial fit: far from 1.5
+
+  AlignmentOptions off;
+  off.scale_window_s = 0.0;
+  EXPECT_FALSE(AlignRobot("r1", odom, Track(truth), off).scale_windowed.has_value());
+  AlignmentOptions bad;
+  bad.scale_window_s = -1.0;
+  EXPECT_THROW(AlignRobot("r1", odom, Track(truth), bad), std::invalid_argument);
 }
 
 TEST(AlignmentTest, ShrunkOdometryGivesScaleBelowOne) {

@@ -172,7 +172,7 @@ cv::Mat DrawRobot(const TrialAnalysis& a, const analysis::RobotResult& r, int wi
     y += 20;
   }
   line("pairs: " + std::to_string(al.pairs));
-  line("scale s: " + opt("%.3f", al.scale));
+  line("scale s: " + opt("%.3f", al.scale) + ", windows " + opt("%.3f", al.scale_windowed));
   line("extent ratio x: " + opt("%.0f %%", al.extent_ratio_x ? std::optional<double>(100 * *al.extent_ratio_x) : std::nullopt));
   line("extent ratio y: " + opt("%.0f %%", al.extent_ratio_y ? std::optional<double>(100 * *al.extent_ratio_y) : std::nullopt));
   line("ATE SE(2): " + opt("%.3f m", al.ate_rmse_m));

@@ -96,6 +96,8 @@ void WriteAlignmentJson(JsonWriter& j, const RobotResult& r) {
   j.Field("extent_ratio_x", al.extent_ratio_x);
   j.Field("extent_ratio_y", al.extent_ratio_y);
   j.Field("ate_rmse_m", al.ate_rmse_m);
+  j.Field("scale_windowed", al.scale_windowed);
+  j.IntField("scale_windows", static_cast<int64_t>(al.scale_windows));
   j.Field("ate_rmse_sim2_m", al.ate_rmse_sim2_m);
   j.Field("drift_per_m", al.drift_per_m);
   j.Field("final_error_m", al.final_error_m);
@@ -164,7 +166,8 @@ void WriteCsvs(const TrialAnalysis& a, const std::filesystem::path& dir, const R
     File f(dir, "alignment.csv", files);
     f.out() << "robot_id,status,pairs,scale,extent_ratio_x,extent_ratio_y,ate_rmse_m,ate_rmse_sim2_m,drift_per_m,"
                "final_error_m,se2_rotation_rad,sim2_rotation_rad,truth_extent_x_m,truth_extent_y_m,"
-               "odom_extent_x_m,odom_extent_y_m,truth_path_m,odom_path_m,truth_samples,truth_occluded,odom_samples\n";
+               "odom_extent_x_m,odom_extent_y_m,truth_path_m,odom_path_m,truth_samples,truth_occluded,odom_samples,"
+               "scale_windowed,scale_windows\n";
     for (const RobotResult& r : a.robots) {
       const auto& al = r.alignment;
       const bool ok = al.status == AlignmentStatus::kOk;
@@ -175,7 +178,8 @@ void WriteCsvs(const TrialAnalysis& a, const std::filesystem::path& dir, const R
               << (ok ? Num(al.sim2.rotation_rad) : "") << ',' << Num(al.truth_extent_x_m) << ','
               << Num(al.truth_extent_y_m) << ',' << Num(al.odom_extent_x_m) << ',' << Num(al.odom_extent_y_m) << ','
               << Num(al.truth_path_m) << ',' << Num(al.odom_path_m) << ',' << al.truth_samples << ','
-              << r.truth_occluded << ',' << al.odom_samples << '\n';
+              << r.truth_occluded << ',' << al.odom_samples << ',' << Num(al.scale_windowed) << ','
+              << al.scale_windows << '\n';
     }
     f.Close();
   }
@@ -312,7 +316,8 @@ void WriteHtml(const TrialAnalysis& a, const TrialInfo& trial, const std::filesy
     o << "<p><img src=\"coverage.png\" alt=\"coverage curve\"></p>\n<p><img src=\"coverage_map.png\" alt=\"coverage map\"></p>\n";
   }
   o << "<h2>Localisation error (dead reckoning vs truth)</h2>\n<table><tr><th>robot</th><th>kind</th><th>status</th>"
-       "<th>pairs</th><th>scale s</th><th>extent ratio x</th><th>extent ratio y</th><th>x&middot;y</th>"
+       "<th>pairs</th><th>scale s</th><th title=\"median of Sim(2) fits over 60 s windows\">scale s, windows</th>"
+       "<th>extent ratio x</th><th>extent ratio y</th><th>x&middot;y</th>"
        "<th>ATE SE(2) (m)</th><th>ATE Sim(2) (m)</th><th>drift (m/m)</th></tr>\n";
   for (const RobotResult& r : a.robots) {
     const auto& al = r.alignment;
@@ -320,7 +325,8 @@ void WriteHtml(const TrialAnalysis& a, const TrialInfo& trial, const std::filesy
     if (al.extent_ratio_x && al.extent_ratio_y) area = *al.extent_ratio_x * *al.extent_ratio_y;
     o << "<tr><td>" << Html(r.agent.robot_id) << "</td><td>" << KindName(r.agent.kind) << "</td><td title=\""
       << Html(al.detail) << "\">" << analysis::ToString(al.status) << "</td><td>" << al.pairs << "</td><td>"
-      << Opt("%.3f", al.scale) << "</td><td>" << Opt("%.0f %%", al.extent_ratio_x, 100) << "</td><td>"
+      << Opt("%.3f", al.scale) << "</td><td>" << Opt("%.3f", al.scale_windowed) << "</td><td>"
+      << Opt("%.0f %%", al.extent_ratio_x, 100) << "</td><td>"
       << Opt("%.0f %%", al.extent_ratio_y, 100) << "</td><td>" << Opt("%.0f %%", area, 100) << "</td><td>"
       << Opt("%.3f", al.ate_rmse_m) << "</td><td>" << Opt("%.3f", al.ate_rmse_sim2_m) << "</td><td>"
       << Opt("%.3f", al.drift_per_m) << "</td></tr>\n";
@@ -493,15 +499,15 @@ void PrintSummaryTable(std::ostream& out, const TrialAnalysis& a, const TrialInf
   std::snprintf(line, sizeof line, "trial %s: %.1f s, coverage %.1f %%, T95 %s\n", trial.trial_id.c_str(), a.duration_s,
                 100 * a.coverage_final, a.t95_s ? Opt("%.1f s", a.t95_s).c_str() : "not reached");
   out << line;
-  std::snprintf(line, sizeof line, "%-12s %-4s %7s %6s %7s %7s %8s %8s %9s %7s %7s\n", "robot", "kind", "pairs",
-                "scale", "ext_x", "ext_y", "ate_m", "drift", "coll R/B", "misrec", "esc_s");
+  std::snprintf(line, sizeof line, "%-12s %-4s %7s %6s %6s %7s %7s %8s %8s %9s %7s %7s\n", "robot", "kind", "pairs",
+                "scale", "s_win", "ext_x", "ext_y", "ate_m", "drift", "coll R/B", "misrec", "esc_s");
   out << line;
   for (const RobotResult& r : a.robots) {
     const auto& al = r.alignment;
     const auto& ev = r.events;
     const std::string coll = std::to_string(ev.collisions_robot) + "/" + std::to_string(ev.collisions_boundary);
-    std::snprintf(line, sizeof line, "%-12s %-4s %7zu %6s %7s %7s %8s %8s %9s %7s %7s%s\n", r.agent.robot_id.c_str(),
-                  KindName(r.agent.kind), al.pairs, Opt("%.3f", al.scale).c_str(),
+    std::snprintf(line, sizeof line, "%-12s %-4s %7zu %6s %6s %7s %7s %8s %8s %9s %7s %7s%s\n", r.agent.robot_id.c_str(),
+                  KindName(r.agent.kind), al.pairs, Opt("%.3f", al.scale).c_str(), Opt("%.3f", al.scale_windowed).c_str(),
                   Opt("%.0f%%", al.extent_ratio_x, 100).c_str(), Opt("%.0f%%", al.extent_ratio_y, 100).c_str(),
                   Opt("%.3f", al.ate_rmse_m).c_str(), Opt("%.3f", al.drift_per_m).c_str(), coll.c_str(),
                   Opt("%.0f%%", ev.misrecognition_rate, 100).c_str(), Opt("%.1f", ev.escape_mean_s).c_str(),

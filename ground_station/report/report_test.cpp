@@ -180,6 +180,9 @@ TEST_F(ReportTest, NotEnoughMotionIsNullNotNaN) {
   EXPECT_EQ(j.values.at("robots.epuck1.ate_rmse_m"), "null");
   EXPECT_EQ(j.values.at("robots.epuck1.status"), "not_enough_motion");
   EXPECT_NE(j.values.at("robots.epuck2.scale"), "null");
+  // The windowed scale is there too; with no fit, null and 0 windows.
+  EXPECT_EQ(j.values.at("robots.epuck1.scale_windowed"), "null");
+  EXPECT_EQ(j.values.at("robots.epuck1.scale_windows"), "0");
 }
 
 TEST_F(ReportTest, T95IsANumberWhenReached) {
@@ -208,6 +211,7 @@ TEST_F(ReportTest, WritesEveryFileAndReadablePngs) {
   const std::string alignment = Slurp(dir_ / "alignment.csv");
   EXPECT_EQ(std::count(alignment.begin(), alignment.end(), '\n'), 4);
   EXPECT_EQ(alignment.rfind("robot_id,status,pairs,scale,extent_ratio_x,extent_ratio_y,ate_rmse_m", 0), 0u);
+  EXPECT_NE(alignment.find(",scale_windowed,scale_windows\n"), std::string::npos);
   const std::string coverage = Slurp(dir_ / "coverage.csv");
   EXPECT_EQ(static_cast<size_t>(std::count(coverage.begin(), coverage.end(), '\n')), a.coverage->series().size() + 1);
   // The HTML links its pieces relatively.
