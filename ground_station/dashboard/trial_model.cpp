@@ -482,6 +482,7 @@ std::string TrialModel::RobotsJson() const {
     w.Key("pairs").Int(static_cast<int64_t>(a.pairs));
     WriteOptional(w, "scale", a.scale, 4);
     WriteOptional(w, "scale_error", a.scale ? std::optional<double>(*a.scale - 1.0) : std::nullopt, 4);
+    WriteOptional(w, "scale_windowed", a.scale_windowed, 4);
     WriteOptional(w, "extent_ratio_x", a.extent_ratio_x, 4);
     WriteOptional(w, "extent_ratio_y", a.extent_ratio_y, 4);
     WriteOptional(w, "ate_rmse_m", a.ate_rmse_m, 4);

@@ -506,7 +506,9 @@ function drawRobotsTable() {
     const cells = [
       r.robot_id, (r.kind || "?").toLowerCase(), r.dds_vendor || "-", (r.state || "-").toLowerCase(),
       r.age_s === null ? "-" : `${r.age_s.toFixed(1)} s ago`, r.fsm_state || "-",
-      a.scale_error === null || a.scale_error === undefined ? (a.status === "ok" ? "-" : (a.status || "-").replace(/_/g, " ")) : fmt(100 * a.scale_error, 1, " %"),
+      a.scale_error === null || a.scale_error === undefined ? (a.status === "ok" ? "-" : (a.status || "-").replace(/_/g, " "))
+        : (a.scale_windowed === null || a.scale_windowed === undefined ? "" : `${fmt(100 * (a.scale_windowed - 1), 1, " %")} / `) +
+          fmt(100 * a.scale_error, 1, " %"),
       `${fmt(a.extent_ratio_x, 2)} / ${fmt(a.extent_ratio_y, 2)}`,
       a.ate_rmse_m === null || a.ate_rmse_m === undefined ? "-" : fmt(1000 * a.ate_rmse_m, 1, " mm"),
       `${r.collisions} (${r.collisions_robot} / ${r.collisions_boundary})`,
