@@ -8,6 +8,7 @@ add_library(swarm_analysis
   events.cpp
   trial_analysis.cpp
   synthetic_trial.cpp
+  wire_samples.cpp
 )
 target_compile_options(swarm_analysis PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_analysis PUBLIC Eigen3::Eigen)
@@ -20,6 +21,7 @@ swarm_add_test(analysis_test
     alignment_test.cpp
     events_test.cpp
     trial_analysis_test.cpp
+    wire_samples_test.cpp
   LIBS swarm_analysis
   LABELS ground_station
 )

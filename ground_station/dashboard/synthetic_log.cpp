@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "ground_station/analysis/wire_samples.h"
 #include "ground_station/log/log_writer.h"
 
 namespace swarm::dashboard {
@@ -114,49 +115,19 @@ void SyntheticLog::AdvanceTo(double t_s) {
   const int64_t until_recv_ns = RecvAt(until_ns) + 3 * options_.trial.latency_ns;
   for (; next_truth_ < data_.truth.size() && data_.truth[next_truth_].recv_ns <= until_recv_ns; ++next_truth_) {
     const analysis::TruthSample& s = data_.truth[next_truth_];
-    wire::MocapPose m;
-    m.subject = s.subject;
-    m.frame = s.frame;
-    m.t_ns = s.t_ns;
-    m.x_m = s.x_m;
-    m.y_m = s.y_m;
-    m.z_m = s.z_m;
-    m.qz = std::sin(s.yaw_rad / 2);
-    m.qw = std::cos(s.yaw_rad / 2);
-    m.occluded = s.occluded;
-    writer_->Append(m, {.recv_ns = s.recv_ns, .src_ns = 0});
+    writer_->Append(analysis::ToMocapPose(s), {.recv_ns = s.recv_ns, .src_ns = 0});
     ++rows_written_;
   }
   for (; next_odom_ < data_.odom.size() && data_.odom[next_odom_].recv_ns <= until_recv_ns; ++next_odom_) {
     const analysis::OdomSample& s = data_.odom[next_odom_];
-    wire::Telemetry t;
-    t.robot_id = s.robot_id;
-    t.trial_id = options_.trial_id;
-    t.seq = s.seq;
-    t.t_ns = s.t_ns;
-    t.pose = {s.x_m, s.y_m, s.yaw_rad};
-    t.fsm_state = s.fsm_state;
-    t.memory_size = static_cast<uint16_t>(std::min<int64_t>(s.t_ns / 10'000'000'000LL, 20));
-    t.odom_distance_m = s.odom_distance_m;
+    wire::Telemetry t = analysis::ToTelemetry(s, options_.trial_id);
+    t.memory_size = static_cast<uint16_t>(std::min<int64_t>(s.t_ns / 10'000'000'000LL, 20));  // a slow rise, for the UI
     writer_->Append(t, {.recv_ns = s.recv_ns, .src_ns = 0});
     ++rows_written_;
   }
   for (; next_event_ < data_.events.size() && data_.events[next_event_].recv_ns <= until_recv_ns; ++next_event_) {
     const analysis::EventSample& s = data_.events[next_event_];
-    wire::RobotEvent e;
-    e.robot_id = s.robot_id;
-    e.trial_id = options_.trial_id;
-    e.seq = s.seq;
-    e.t_ns = s.t_ns;
-    e.kind = s.kind;
-    e.pose = {s.x_m, s.y_m, s.yaw_rad};
-    e.point_x_m = s.point_x_m;
-    e.point_y_m = s.point_y_m;
-    e.obstacle_kind = s.obstacle_kind;
-    e.camera_class = s.camera_class;
-    e.sensor = s.sensor;
-    e.detail = s.detail;
-    writer_->Append(e, {.recv_ns = s.recv_ns, .src_ns = 0});
+    writer_->Append(analysis::ToRobotEvent(s, options_.trial_id), {.recv_ns = s.recv_ns, .src_ns = 0});
     ++rows_written_;
   }
   t_written_ns_ = std::max(t_written_ns_, until_ns);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ground_station/analysis/wire_samples.h"
 #include "ground_station/spec/sim_spec_builder.h"
 #include "sim_agents/batch.h"
 
@@ -45,11 +46,6 @@ sim::SimSpec SimSpecOf(const spec::TrialSpec& spec) {
   return s;
 }
 
-// Heading about +z of the unit quaternion (as the log writer computes it).
-double YawOf(const wire::MocapPose& m) {
-  return std::atan2(2.0 * (m.qw * m.qz + m.qx * m.qy), 1.0 - 2.0 * (m.qy * m.qy + m.qz * m.qz));
-}
-
 // Runs the batch trial; `collect_all` keeps telemetry and events for the full
 // analysis, otherwise only the live coverage grid is fed (coverage sweeps:
 // the cheap path). Stops at spec.stop.coverage when > 0.
@@ -91,52 +87,11 @@ Collected Run(const spec::TrialSpec& spec, bool collect_all, double inset_m) {
     if (m.occluded) return;
     c.grid->Add(m.subject, m.t_ns, m.x_m, m.y_m);
     if (c.reach) c.reach->Add(m.subject, m.t_ns, m.x_m, m.y_m);
-    if (collect_all) {
-      analysis::TruthSample t;
-      t.subject = m.subject;
-      t.frame = m.frame;
-      t.t_ns = m.t_ns;
-      t.recv_ns = m.t_ns;
-      t.x_m = m.x_m;
-      t.y_m = m.y_m;
-      t.z_m = m.z_m;
-      t.yaw_rad = YawOf(m);
-      c.data.truth.push_back(std::move(t));
-    }
+    if (collect_all) c.data.truth.push_back(analysis::ToTruthSample(m, m.t_ns));
   };
   if (collect_all) {
-    cb.on_telemetry = [&](const wire::Telemetry& t) {
-      analysis::OdomSample o;
-      o.robot_id = t.robot_id;
-      o.seq = t.seq;
-      o.t_ns = t.t_ns;
-      o.recv_ns = t.t_ns;
-      o.x_m = t.pose.x_m;
-      o.y_m = t.pose.y_m;
-      o.yaw_rad = t.pose.yaw_rad;
-      o.fsm_state = t.fsm_state;
-      o.odom_distance_m = t.odom_distance_m;
-      c.data.odom.push_back(std::move(o));
-    };
-    cb.on_event = [&](const wire::RobotEvent& e) {
-      analysis::EventSample s;
-      s.robot_id = e.robot_id;
-      s.seq = e.seq;
-      s.t_ns = e.t_ns;
-      s.recv_ns = e.t_ns;
-      s.kind = e.kind;
-      s.x_m = e.pose.x_m;
-      s.y_m = e.pose.y_m;
-      s.yaw_rad = e.pose.yaw_rad;
-      s.point_x_m = e.point_x_m;
-      s.point_y_m = e.point_y_m;
-      s.obstacle_kind = e.obstacle_kind;
-      s.camera_class = e.camera_class;
-      s.sensor = e.sensor;
-      s.angle_rad = e.angle_rad;
-      s.detail = e.detail;
-      c.data.events.push_back(std::move(s));
-    };
+    cb.on_telemetry = [&](const wire::Telemetry& t) { c.data.odom.push_back(analysis::ToOdomSample(t, t.t_ns)); };
+    cb.on_event = [&](const wire::RobotEvent& e) { c.data.events.push_back(analysis::ToEventSample(e, e.t_ns)); };
   }
   if (stop_coverage > 0.0) {
     cb.should_stop = [&](uint64_t) { return stop_grid->coverage() >= stop_coverage; };
