@@ -97,18 +97,23 @@ TEST(SwarmGs, SigkilledRecorderLeavesAReadableLog) {
   start.robot_ids = {"k1"};
   // Transient-local: the late-joining agent still gets it.
   ASSERT_TRUE(trial.Write(start));
-  // Wait until the log holds a good number of committed telemetry rows.
+  // Wait until the log holds a good number of committed telemetry rows and
+  // the trial row (the recorder may match the agent's telemetry before the
+  // START command reaches it: under load telemetry can come first).
   int64_t seen = 0;
-  for (int i = 0; i < 300 && seen < 40; ++i) {
+  bool has_trial = false;
+  for (int i = 0; i < 300 && (seen < 40 || !has_trial); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (!fs::exists(log_path)) continue;
     try {
       log::LogReader reader(log_path);
       seen = reader.Count("telemetry");
+      has_trial = reader.Trial().has_value();
     } catch (const log::LogError&) {
     }
   }
   ASSERT_GE(seen, 40) << "the recorder never wrote telemetry";
+  ASSERT_TRUE(has_trial) << "the recorder never wrote the trial row";
   ASSERT_TRUE(recorder.Running());
   ASSERT_EQ(::kill(recorder.pid(), SIGKILL), 0);
   for (int i = 0; i < 100 && recorder.Running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
