@@ -114,9 +114,12 @@ int Sqlite(int64_t samples) {
   }
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
   const int64_t written = stats.telemetry.written + stats.mocap.written;
-  std::printf("recorder case=sqlite samples=%lld samples_per_s=%.0f lost=%lld commits=%lld max_queue=%zu db_mb=%.1f\n",
+  std::printf(
+      "recorder case=sqlite samples=%lld samples_per_s=%.0f lost=%lld commits=%lld max_transaction_ms=%.0f "
+      "max_queue=%zu db_mb=%.1f\n",
               static_cast<long long>(samples), static_cast<double>(written) / s,
-              static_cast<long long>(samples - written), static_cast<long long>(stats.commits), stats.max_queue,
+              static_cast<long long>(samples - written), static_cast<long long>(stats.commits),
+              static_cast<double>(stats.max_transaction_ns) / 1e6, stats.max_queue,
               static_cast<double>(fs::file_size(path)) / 1e6);
   fs::remove_all(path.parent_path());
   return 0;
@@ -303,11 +306,11 @@ int Dds(const char* self, const std::string& vendor, double rate, double seconds
   std::printf(
       "recorder case=dds vendor=%s publishers=100 processes=%d batch=%s offered_per_s=%.0f published=%lld "
       "write_failed=%lld samples_per_s=%.0f dds_lost=%lld dds_lost_at_start=%lld log_lost=%lld lost=%lld rcvbuf_errors=%lld "
-      "commits=%lld max_queue=%zu\n",
+      "commits=%lld max_transaction_ms=%.0f max_queue=%zu\n",
       vendor.c_str(), procs, tick_ms > 0 ? ("tick" + std::to_string(tick_ms) + "ms").c_str() : "none", rate, sent,
       failed, static_cast<double>(written) / pub_s, static_cast<long long>(sent - received.load()),
       lost_at_start, static_cast<long long>(received.load() - written), static_cast<long long>(sent - written), rcvbuf_errors,
-      static_cast<long long>(stats.commits), stats.max_queue);
+      static_cast<long long>(stats.commits), static_cast<double>(stats.max_transaction_ns) / 1e6, stats.max_queue);
   fs::remove_all(path.parent_path());
   return 0;
 }

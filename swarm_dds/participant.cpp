@@ -36,9 +36,10 @@ int64_t ReceiveBufferBytes(int64_t requested) {
   static bool warned = false;  // once per process (benign race: a second warning)
   if (!warned) {
     warned = true;
-    // The default request is only a hint (info); an explicit one is a warning.
+    // The default request is only a hint (debug: every process asks it); an
+    // explicit one is a warning.
     const bool is_default = requested == ParticipantOptions{}.socket_receive_buffer_bytes;
-    spdlog::log(is_default ? spdlog::level::info : spdlog::level::warn,
+    spdlog::log(is_default ? spdlog::level::debug : spdlog::level::warn,
         "swarm_dds: UDP receive buffer of {} bytes asked, net.core.rmem_max allows {}: using {} (bursts beyond it "
         "are dropped by the kernel; as root: sysctl -w net.core.rmem_max={})",
         requested, cap, cap, requested);

@@ -38,18 +38,21 @@ struct ParticipantOptions {
   // is full the kernel drops datagrams (RcvbufErrors in /proc/net/snmp), so
   // a best-effort burst is lost. Linux caps it at net.core.rmem_max (raising
   // that needs root: `sysctl -w net.core.rmem_max=...`); a larger request is
-  // clamped to the cap with a warning. A vendor config that sets the buffer
-  // itself wins. 0 = the vendor default (Fast DDS: net.core.rmem_default,
-  // ~208 KiB; Cyclone: 1 MiB).
+  // clamped to the cap (logged: debug for this default, else a warning). A
+  // vendor config that sets the buffer itself wins. 0 = the vendor default
+  // (Fast DDS: net.core.rmem_default, ~208 KiB; Cyclone: 1 MiB).
   int64_t socket_receive_buffer_bytes = 4 << 20;
   // Write batching for processes that write many samples at once (a sim
   // tick for every robot, a mocap frame for every subject): Write() packs
   // the sample into the writer's outgoing message and Writer::Flush() sends
   // it, many samples per datagram. Without Flush() a sample waits until the
   // message is full. Cyclone: one flush per writer (Internal/WriteBatch;
-  // applies to the process's domain when this participant creates it).
-  // Fast DDS 2.9 has no such mode; there it is ignored and every Write()
-  // sends at once. Off: every Write() sends at once.
+  // applies to the process's domain when this participant creates it; a
+  // non-batching participant's writers still send at once). Fast DDS 2.9
+  // has no flush: the writers publish asynchronously and the send thread
+  // packs each writer's queued samples into one datagram; Flush() does
+  // nothing there. A batching writer keeps at least kBatchingWriterDepth
+  // samples per instance (topics.h). Off: every Write() sends at once.
   bool write_batching = false;
 };
 

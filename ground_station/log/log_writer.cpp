@@ -1,5 +1,6 @@
 #include "ground_station/log/log_writer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,6 +29,12 @@ bool Finite(double v) { return std::isfinite(v); }
 constexpr size_t kRowsPerInsert = 32;
 // A transaction checks the clock every this many rows (a row takes ~3 us).
 constexpr size_t kRowsPerTimeCheck = 256;
+// Queue rows reserved up front (per buffer; two buffers swap). Address space
+// only until used: ~1.3 s of backlog at 200 000 samples/s.
+constexpr size_t kReservedRows = size_t{1} << 18;
+// Rows between WAL checkpoints: ~64 MiB of WAL (a row takes ~90 bytes of
+// database pages), what wal_autocheckpoint=16384 pages did before.
+constexpr int64_t kRowsPerCheckpoint = 700'000;
 
 template <typename E>
 bool InRange(E v, E last) {
@@ -104,7 +111,10 @@ class LogWriter::Impl {
     // instead of every 4 MiB: fewer checkpoints of pages the next batch
     // rewrites anyway; the WAL file is truncated back to 64 MiB after one.
     // Durability is unchanged (a commit is in the WAL either way).
-    db_.Exec("PRAGMA wal_autocheckpoint=16384");
+    // Checkpoints are run by the writer between transactions (Run), not by
+    // the COMMIT that crosses the threshold: a 64 MiB checkpoint inside a
+    // COMMIT made that transaction last 300+ ms.
+    db_.Exec("PRAGMA wal_autocheckpoint=0");
     db_.Exec("PRAGMA journal_size_limit=67108864");
     const int64_t version = db_.UserVersion();
     if (version > kSchemaVersion) {
@@ -532,6 +542,7 @@ LogWriter::LogWriter(LogWriterOptions options) : options_(std::move(options)) {
     if (ec) throw LogError("cannot create the log directory '" + dir.string() + "': " + ec.message());
   }
   impl_ = std::make_unique<Impl>(options_.path);
+  queue_.reserve(kReservedRows);
   thread_ = std::thread([this] { Run(); });
 }
 
@@ -606,8 +617,27 @@ WriterStats LogWriter::stats() const {
   return stats_;
 }
 
+namespace {
+
+void AddTopicStats(WriterStats& to, const WriterStats& delta) {
+  for (auto [t, d] : {std::pair{&to.telemetry, &delta.telemetry}, {&to.mocap, &delta.mocap},
+                      {&to.events, &delta.events}, {&to.status, &delta.status}, {&to.commands, &delta.commands}}) {
+    t->received += d->received;
+    t->written += d->written;
+    t->malformed += d->malformed;
+  }
+}
+
+}  // namespace
+
 void LogWriter::Run() {
+  WriterStats topic_totals;  // what the log's recorder_stats says; writer thread only
+  int64_t rows_since_checkpoint = 0;
   std::vector<Row> batch;
+  // Room for a backlog of kReservedRows without growing the queue: a
+  // producer grows it while holding the mutex (moving every queued row),
+  // which stalls the DDS thread that pushes.
+  batch.reserve(kReservedRows);
   for (;;) {
     uint64_t target = 0;
     bool last = false;
@@ -634,6 +664,10 @@ void LogWriter::Run() {
     // backlog (the queue grew while a commit ran) is split, so no
     // transaction holds more than ~100 ms of work and a kill loses at most
     // the rows of the transaction in progress.
+    // The COMMIT that follows writes the transaction's pages to the WAL,
+    // measured at ~30 % of the insert time: inserting stops at 70 % of the
+    // interval so BEGIN..COMMIT stays within it.
+    const int64_t insert_budget_ns = options_.max_commit_interval_ns * 7 / 10;
     size_t begin = 0;
     while (begin < batch.size()) {
       const int64_t transaction_start_ns = SteadyNowNs();
@@ -662,7 +696,7 @@ void LogWriter::Run() {
               batch[end]);
           ++end;
           if ((end - begin) % kRowsPerTimeCheck == 0 &&
-              SteadyNowNs() - transaction_start_ns >= options_.max_commit_interval_ns) {
+              SteadyNowNs() - transaction_start_ns >= insert_budget_ns) {
             break;
           }
         }
@@ -672,18 +706,10 @@ void LogWriter::Run() {
         delta.mocap.written -= rejected.mocap;
         delta.mocap.malformed += rejected.mocap;
         written -= rejected.telemetry + rejected.mocap;
-        WriterStats total;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          for (auto [s, d] : {std::pair{&stats_.telemetry, &delta.telemetry}, {&stats_.mocap, &delta.mocap},
-                              {&stats_.events, &delta.events}, {&stats_.status, &delta.status},
-                              {&stats_.commands, &delta.commands}}) {
-            s->received += d->received;
-            s->written += d->written;
-            s->malformed += d->malformed;
-          }
-          total = stats_;
-        }
+        // No lock inside the transaction: producers hold the queue's mutex
+        // while they push (and grow) the queue.
+        WriterStats total = topic_totals;
+        AddTopicStats(total, delta);
         impl_->WriteStats(total, std::chrono::duration_cast<std::chrono::nanoseconds>(
                                      std::chrono::system_clock::now().time_since_epoch())
                                      .count());
@@ -695,17 +721,38 @@ void LogWriter::Run() {
         } catch (const LogError&) {
         }
         written = 0;
+        // Nothing of the transaction is in the log: every sample in it counts
+        // as received and malformed (not written).
+        for (TopicStats* t : {&delta.telemetry, &delta.mocap, &delta.events, &delta.status, &delta.commands}) {
+          t->written = 0;
+          t->malformed = t->received;
+        }
         if (end == begin) end = batch.size();  // BEGIN failed: give the rows up
       }
+      AddTopicStats(topic_totals, delta);
       begin = end;
+      const int64_t transaction_ns = SteadyNowNs() - transaction_start_ns;
       int64_t committed = 0;
       {
         std::lock_guard<std::mutex> lock(mutex_);
+        AddTopicStats(stats_, delta);
+        stats_.max_transaction_ns = std::max(stats_.max_transaction_ns, transaction_ns);
         ++stats_.commits;
         stats_.rows_committed += written;
         committed = stats_.rows_committed;
       }
       if (options_.on_commit) options_.on_commit(committed);
+      // Fold the WAL into the database every ~64 MiB of rows, after the
+      // commit (readers keep reading; a PASSIVE checkpoint never waits).
+      rows_since_checkpoint += written;
+      if (rows_since_checkpoint >= kRowsPerCheckpoint) {
+        rows_since_checkpoint = 0;
+        try {
+          impl_->db().Exec("PRAGMA wal_checkpoint(PASSIVE)");
+        } catch (const LogError& e) {
+          spdlog::warn("log: checkpoint failed: {}", e.what());
+        }
+      }
     }
     batch.clear();
     {

@@ -4,8 +4,12 @@
 // methods from any thread; they only copy the row into an in-memory queue and
 // never block on disk. One writer thread drains the queue in transactions that
 // are committed at most `max_commit_interval_ns` (100 ms) after the oldest
-// queued row arrived, using prepared statements. The database is in WAL mode
-// with synchronous=NORMAL: every commit survives the process being killed
+// queued row arrived, using prepared statements. Under a backlog (rows
+// arriving faster than SQLite takes them) a transaction still ends after
+// ~`max_commit_interval_ns` of writing, and WAL checkpoints run between
+// transactions, so BEGIN..COMMIT stays near the interval (measured 94-109 ms
+// for 100 ms). The database is in WAL mode with synchronous=NORMAL: every
+// commit survives the process being killed
 // (SIGKILL included), and readers (LogReader) see committed rows while the
 // writer writes. An OS crash or power loss may lose the last commits.
 //
@@ -80,6 +84,7 @@ struct WriterStats {
   int64_t commits = 0;
   int64_t rows_committed = 0;  // every table, including trial/agents/metrics rows
   size_t max_queue = 0;        // deepest queue seen (rows)
+  int64_t max_transaction_ns = 0;  // longest BEGIN..COMMIT seen (steady clock)
 };
 
 class LogWriter {

@@ -239,8 +239,9 @@ TEST(LogWriter, BatchesManyRowsIntoFewTransactions) {
 }
 
 // A backlog (rows queued while a commit ran) is written in several
-// transactions, each ending once it has run max_commit_interval_ns: with a
-// 1 ns interval a transaction ends at its first clock check (every 256 rows).
+// transactions, each ending once it has run (70 % of) max_commit_interval_ns:
+// with a 1 ns interval a transaction ends at its first clock check (every
+// 256 rows).
 // Without the split the whole backlog would be one transaction (2 commits).
 TEST(LogWriter, SplitsABacklogIntoTransactionsOfAtMostTheInterval) {
   TempLog tmp("backlog");
