@@ -49,6 +49,8 @@ World::World(const SimSpec& spec)
   active_.assign(n, 0);
   active_sim_.assign(n, 0);
   wall_gap_m_.assign(n, 0.0);
+  move_.assign(n, Vec2{});
+  move_len_.assign(n, 0.0);
   disc_gap_m_.assign(n, 0.0);
   robots_.reserve(n);
   for (size_t i = 0; i < n; ++i) {
@@ -317,7 +319,9 @@ void World::Step(const std::vector<controller::WheelCommand>& commands) {
   EnsureGrid();
   const double t_s = static_cast<double>(tick_) * kTickS;
   const size_t n = robots_.size();
-  double max_move = 0.0;  // largest move so far in this tick
+  // Pass 1, each robot on its own (the camera sees the poses of the start of
+  // the tick): drive, heading, and the move it asks for. Independent
+  // iterations, so the CPU overlaps robots.
   for (size_t i = 0; i < n; ++i) {
     if (!active_sim_[i]) continue;
     Robot& r = robots_[i];
@@ -357,21 +361,26 @@ void World::Step(const std::vector<controller::WheelCommand>& commands) {
     if (yaw > kPi) yaw -= 2.0 * kPi;
     if (yaw < -kPi) yaw += 2.0 * kPi;
     yaw_[i] = yaw;
-    // The robots that moved before this one in this tick moved at most
-    // max_move each, so a move shorter than gap - max_move is free (nearly
-    // every move); others go through the contact checks.
-    // |delta| <= |d| (1 + 1e-12), as |(cm, sm)| = 1 up to rounding: a bound
-    // without the square root, which would chain every robot's move to the
-    // previous one's through max_move.
-    const Vec2 delta{d * cm, d * sm};
-    const double bound = std::fabs(d) * (1.0 + 1e-12);
+    move_[i] = {d * cm, d * sm};
+    // |move| <= |d| (1 + 1e-12), as |(cm, sm)| = 1 up to rounding: a bound
+    // without a square root.
+    move_len_[i] = std::fabs(d);
+  }
+  // Pass 2, in robot order: the moves. The robots that moved before this one
+  // in this tick moved at most max_move each, so a move shorter than its
+  // gaps (less max_move for the discs) is free (nearly every move); others go
+  // through the contact checks.
+  double max_move = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!active_sim_[i]) continue;
+    const double bound = move_len_[i] * (1.0 + 1e-12);
     double moved;
     if (bound < std::min(wall_gap_m_[i], disc_gap_m_[i] - max_move) && bound <= kMaxStepM) {
-      pos_[i] = pos_[i] + delta;
-      r.true_distance_m += std::fabs(d);  // = |delta| to rounding, without a square root
+      pos_[i] = pos_[i] + move_[i];
+      robots_[i].true_distance_m += move_len_[i];  // = |move| to rounding
       moved = bound;
     } else {
-      moved = MoveWithContacts(i, delta);
+      moved = MoveWithContacts(i, move_[i]);
     }
     wall_gap_m_[i] -= moved;
     disc_gap_m_[i] -= moved;
@@ -398,7 +407,7 @@ void World::SetExternalPose(size_t i, const wire::Pose2D& pose_W) {
 
 size_t World::bytes_per_robot() const {
   const size_t n = std::max<size_t>(1, robots_.size());
-  return sizeof(Robot) + sizeof(Vec2) + 5 * sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
+  return sizeof(Robot) + 2 * sizeof(Vec2) + 6 * sizeof(double) + 2 * sizeof(uint8_t) + sizeof(RobotSpec) +
          grid_.bytes() / n;
 }
 

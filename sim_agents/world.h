@@ -158,6 +158,9 @@ class World {
   //    0, with no noise drawn): most ticks of a robot in the open.
   //  - A move shorter than both gaps, less what the others moved earlier in
   //    the tick for the disc gap, needs no contact check.
+  // Step's scratch: each robot's move this tick and |move| (no square root).
+  std::vector<Vec2> move_;
+  std::vector<double> move_len_;
   std::vector<double> wall_gap_m_;
   std::vector<double> disc_gap_m_;
   double ir_gap_m_;        // largest gap at which an IR ray can hit anything
