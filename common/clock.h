@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <ctime>
+#include <string>
 
 namespace swarm::common {
 
@@ -26,6 +28,16 @@ inline int64_t RealtimeNowNs() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
   return ToNs(ts);
+}
+
+// The UTC wall time now as "YYYYmmdd-HHMMSS" (trial ids, run folder names).
+inline std::string UtcStamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
+  return buf;
 }
 
 inline double NsToS(int64_t ns) { return static_cast<double>(ns) * 1e-9; }

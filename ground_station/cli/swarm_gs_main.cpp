@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/clock.h"
 #include "common/dds_cli.h"
 #include "common/logging.h"
 #include "common/signals.h"
@@ -59,15 +60,6 @@ std::string FindSimAgents(const std::string& flag) {
     }
   }
   return "sim_agents";
-}
-
-std::string UtcStamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
-  return buf;
 }
 
 // A flag given on the command line overrides the spec's dds section.
@@ -224,7 +216,7 @@ struct RecordArgs {
 };
 
 int Record(RecordArgs& a) {
-  const std::string path = a.out.empty() ? "runs/record-" + UtcStamp() + "/log.db" : a.out;
+  const std::string path = a.out.empty() ? "runs/record-" + common::UtcStamp() + "/log.db" : a.out;
   if (fs::exists(path)) {
     std::cerr << "swarm-gs record: '" << path << "' already exists (one log per trial)\n";
     return orchestrator::kExitError;

@@ -14,6 +14,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/clock.h"
 #include "ground_station/log/log_writer.h"
 #include "ground_station/log/sqlite_db.h"
 #include "ground_station/orchestrator/agent_directory.h"
@@ -32,15 +33,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kPoll = std::chrono::milliseconds(50);
-
-std::string UtcStamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
-  return buf;
-}
 
 std::string Join(const std::vector<std::string>& v) {
   std::string out;
@@ -124,7 +116,7 @@ std::vector<std::string> SimAgentsArgs(const std::string& spec_file, const std::
 RunResult RunTrial(const RunOptions& options, const std::function<bool()>& stop_requested, RunObserver* observer) {
   const spec::TrialSpec& spec = options.spec;
   RunResult result;
-  result.trial_id = options.trial_id.empty() ? spec.name + "-" + UtcStamp() : options.trial_id;
+  result.trial_id = options.trial_id.empty() ? spec.name + "-" + common::UtcStamp() : options.trial_id;
   result.run_dir = (fs::path(options.runs_dir) / result.trial_id).string();
   result.log_path = spec.log_path.empty() ? (fs::path(result.run_dir) / "log.db").string() : spec.log_path;
   auto fail = [&](int code, const std::string& message) {
