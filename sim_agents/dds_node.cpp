@@ -69,6 +69,15 @@ void SimNode::OnEvent(const wire::RobotEvent& e) { Write(events_, e); }
 void SimNode::OnMocap(const wire::MocapPose& m) { Write(mocap_, m); }
 void SimNode::OnVirtualIr(const wire::VirtualProximity& v) { Write(virtual_ir_, v); }
 
+void SimNode::FlushWriters() {
+  status_.Flush();
+  telemetry_.Flush();
+  events_.Flush();
+  mocap_.Flush();
+  virtual_ir_.Flush();
+  body_sensors_.Flush();
+}
+
 void SimNode::OnMocapSample(const wire::MocapPose& m) {
   const auto it = real_by_subject_.find(m.subject);
   if (it == real_by_subject_.end() || m.occluded) return;  // ours, or no valid pose
@@ -110,6 +119,7 @@ void SimNode::Exchange(const std::vector<size_t>& robots, const std::vector<wire
   first_exchange_ = false;
   lock.unlock();
   for (const wire::BodySensors& s : sensors) Write(body_sensors_, s);
+  FlushWriters();  // the bodies answer only once they have their frames
   lock.lock();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   // A STOP ends the wait early: the remote agents stop answering on it.
@@ -132,6 +142,7 @@ void SimNode::Exchange(const std::vector<size_t>& robots, const std::vector<wire
 
 void SimNode::Run(const std::function<bool()>& stop) {
   sim_.Announce();
+  FlushWriters();
   int64_t t0_ns = 0;
   uint64_t tick0 = 0;
   while (!stop()) {
@@ -152,6 +163,7 @@ void SimNode::Run(const std::function<bool()>& stop) {
       }
     }
     if (!sim_.running()) {
+      FlushWriters();  // status changes of the commands above
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
     }
@@ -163,10 +175,12 @@ void SimNode::Run(const std::function<bool()>& stop) {
     }
     ApplyRealPoses();
     sim_.Tick();
+    FlushWriters();
     ++ticks_run_;
     if (!sim_.running()) spdlog::info("trial {} reached its duration", sim_.trial_id());
   }
   sim_.Shutdown();
+  FlushWriters();
 }
 
 }  // namespace swarm::sim

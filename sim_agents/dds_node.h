@@ -36,6 +36,10 @@ struct SimNodeOptions {
   std::string host;                        // AgentStatus.host
 };
 
+// A participant created with ParticipantOptions::write_batching (as the
+// sim_agents executable does) sends each tick's samples in a few datagrams:
+// the node flushes its writers once per tick and before waiting for remote
+// bodies.
 class SimNode final : public Sink, public RemoteBodies {
  public:
   // Throws std::invalid_argument for a bad spec (naming the field).
@@ -65,6 +69,10 @@ class SimNode final : public Sink, public RemoteBodies {
   void OnMocapSample(const wire::MocapPose& m);
   void OnBodyCommand(const wire::BodyCommand& c);
   void ApplyRealPoses();
+  // Sends what the writers queued (a participant with write batching packs a
+  // tick's samples, e.g. every robot's mocap pose, into few datagrams; a
+  // no-op otherwise).
+  void FlushWriters();
   template <typename W, typename T>
   void Write(W& writer, const T& sample) {
     if (!writer.Write(sample)) ++write_failures_;

@@ -22,11 +22,13 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::unique_ptr<dds::Participant> Join(int domain, dds::Vendor vendor = dds::Vendor::kFastDds) {
+std::unique_ptr<dds::Participant> Join(int domain, dds::Vendor vendor = dds::Vendor::kFastDds,
+                                       bool write_batching = false) {
   dds::ParticipantOptions o;
   o.vendor = vendor;
   o.domain_id = domain;
   o.name = "sim_agents_test";
+  o.write_batching = write_batching;
   return dds::Participant::Create(o);
 }
 
@@ -122,7 +124,9 @@ std::vector<std::string> Ids(const SimSpec& spec) {
 
 // One code path: the trajectories a DDS-mode trial publishes are, bit for
 // bit, those of the same spec and seed in batch mode.
-TEST(DdsNode, BatchAndDdsModesGiveEqualTrajectories) {
+// The trial run through a SimNode on `sim_vendor` (with or without write
+// batching), observed by a Fast DDS participant, equals batch mode.
+void ExpectDdsModeEqualsBatchMode(int domain, dds::Vendor sim_vendor, bool write_batching) {
   SimSpec spec = ThreeRobots();
   spec.duration_s = 5.0;
   std::map<std::pair<std::string, uint64_t>, wire::MocapPose> batch_mocap;
@@ -133,8 +137,8 @@ TEST(DdsNode, BatchAndDdsModesGiveEqualTrajectories) {
   RunBatch(spec, cb);
   ASSERT_EQ(batch_mocap.size(), 3u * 500u);
 
-  auto gs = Join(60);
-  auto simp = Join(60);
+  auto gs = Join(domain);
+  auto simp = Join(domain, sim_vendor, write_batching);
   Observer obs(*gs);
   SimNodeOptions options;
   options.speed = 4.0;  // paced, so little best-effort mocap is dropped on a loaded machine
@@ -181,8 +185,19 @@ TEST(DdsNode, BatchAndDdsModesGiveEqualTrajectories) {
     ASSERT_FALSE(d.empty());
     EXPECT_EQ(d.back().kind, wire::EventKind::kTrialStop);
     EXPECT_EQ(obs.status[id].kind, wire::AgentKind::kSim);
-    EXPECT_EQ(obs.status[id].dds_vendor, "fastdds");
+    EXPECT_EQ(obs.status[id].dds_vendor, dds::VendorName(sim_vendor));
   }
+}
+
+TEST(DdsNode, BatchAndDdsModesGiveEqualTrajectories) { ExpectDdsModeEqualsBatchMode(60, dds::Vendor::kFastDds, false); }
+
+// As the sim_agents executable runs: a tick's samples batched, one flush per
+// tick; nothing reordered or changed, every reliable event there.
+TEST(DdsNode, WriteBatchingCycloneNodeGivesTheSameTrial) {
+  ExpectDdsModeEqualsBatchMode(64, dds::Vendor::kCycloneDds, true);
+}
+TEST(DdsNode, WriteBatchingFastDdsNodeGivesTheSameTrial) {
+  ExpectDdsModeEqualsBatchMode(65, dds::Vendor::kFastDds, true);
 }
 
 // A second START restarts the world: the same trial again, same trajectory.

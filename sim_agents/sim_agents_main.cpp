@@ -142,7 +142,14 @@ int main(int argc, char** argv) {
 
   swarm::common::InstallStopSignals();
   try {
-    auto participant = swarm::dds::Participant::Create(swarm::common::MakeParticipantOptions(dds, "sim_agents"));
+    // Write batching: a tick's samples (every robot's mocap pose, telemetry,
+    // events) leave in a few datagrams instead of one each, so a large trial
+    // at a high speed factor stays within what the recorder's host receives
+    // without loss (ground_station/README.md, "Benchmark"). SimNode flushes
+    // once per tick.
+    swarm::dds::ParticipantOptions participant_options = swarm::common::MakeParticipantOptions(dds, "sim_agents");
+    participant_options.write_batching = true;
+    auto participant = swarm::dds::Participant::Create(participant_options);
     swarm::sim::SimNode node(*participant, sim_spec, options);
     size_t sims = 0, remotes = 0, reals = 0;
     for (const auto& r : sim_spec.robots) {
