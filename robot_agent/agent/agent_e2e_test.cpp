@@ -32,6 +32,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using testing::Pairing;
+using testing::Reaper;
 using testing::Spawn;
 using testing::WaitExit;
 
@@ -99,12 +100,7 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
   const pid_t agent = Spawn({ROBOT_AGENT_EXE, "--id", "epuck-11", "--body", "replay", "--replay", kScript, "--dds",
                              p.agent_vendor, "--domain", std::to_string(p.domain), "--log-level", "warn"});
   ASSERT_GT(agent, 0);
-  struct Reaper {
-    pid_t pid;
-    ~Reaper() {
-      if (pid > 0 && kill(pid, 0) == 0) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
-    }
-  } reaper{agent};
+  Reaper reaper{agent};
 
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kIdle); }, 15s)) << "no IDLE status";
   ASSERT_TRUE(station.WaitMatched(10s));

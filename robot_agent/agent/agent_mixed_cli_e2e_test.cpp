@@ -43,6 +43,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using testing::Pairing;
+using testing::Reaper;
 using testing::Spawn;
 using testing::WaitExit;
 using Ir = std::array<uint16_t, 8>;
@@ -174,12 +175,7 @@ TEST_P(MixedTrialEndToEnd, TelemetryIrIsHardwarePlusOwnVirtualIr) {
                              "--dds", p.agent_vendor, "--domain", std::to_string(p.domain), "--telemetry-hz", "50",
                              "--log-level", "warn"});
   ASSERT_GT(agent, 0);
-  struct Reaper {
-    pid_t pid;
-    ~Reaper() {
-      if (pid > 0 && kill(pid, 0) == 0) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
-    }
-  } reaper{agent};
+  Reaper reaper{agent};
 
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kIdle); }, 15s)) << "no IDLE status";
   ASSERT_TRUE(station.WaitMatched(10s)) << "the agent does not read sim/virtual_ir (or swarm/trial)";

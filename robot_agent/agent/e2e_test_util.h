@@ -48,6 +48,15 @@ dds::ReaderCallbacks<T> Collect(Observer& o, std::vector<T> Observer::*field) {
   return cb;
 }
 
+// Kills and reaps `pid` on scope exit if it is still running (an assertion
+// that returns early must not leave the agent process behind).
+struct Reaper {
+  pid_t pid;
+  ~Reaper() {
+    if (pid > 0 && kill(pid, 0) == 0) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+  }
+};
+
 // Starts args[0] with args; stdout and stderr go to output_file if given.
 // Returns the pid, or -1.
 inline pid_t Spawn(const std::vector<std::string>& args, const std::string& output_file = "") {
