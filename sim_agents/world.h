@@ -147,6 +147,9 @@ class World {
   std::vector<uint8_t> active_sim_;  // simulated body
   std::vector<Robot> robots_;
   std::array<Vec2, 8> ir_dir_body_;  // unit ray directions in the body frame
+  // Step's scratch: each robot's move this tick and |move| (no square root).
+  std::vector<Vec2> move_;
+  std::vector<double> move_len_;
   // Gaps: lower bounds on the free distance between robot i's body and the
   // nearest wall, and the nearest other disc, metres. A scan (CastIr from
   // Sense) sets them exactly, up to gap_horizon_m_; every Step lowers both by
@@ -158,9 +161,6 @@ class World {
   //    0, with no noise drawn): most ticks of a robot in the open.
   //  - A move shorter than both gaps, less what the others moved earlier in
   //    the tick for the disc gap, needs no contact check.
-  // Step's scratch: each robot's move this tick and |move| (no square root).
-  std::vector<Vec2> move_;
-  std::vector<double> move_len_;
   std::vector<double> wall_gap_m_;
   std::vector<double> disc_gap_m_;
   double ir_gap_m_;        // largest gap at which an IR ray can hit anything
