@@ -3,6 +3,13 @@
 add_library(swarm_report
   plot.cpp
   figures.cpp
+  figure_files.cpp
+  report_text.cpp
+  report_file.cpp
+  summary_json.cpp
+  csv_tables.cpp
+  html_report.cpp
+  console_table.cpp
   report.cpp
 )
 target_compile_options(swarm_report PRIVATE ${SWARM_WARNINGS})

@@ -11,7 +11,9 @@
 //   coverage.png, coverage_map.png, robot_<id>.png, errors.png
 //   report.html       ties them together with relative links
 // The log (log.db) is the recorder's; the report only links to it.
-// analysis/README.md documents every file and column.
+// analysis/README.md documents every file and column. One writer a file:
+// summary_json.cpp, csv_tables.h, figure_files.h (figures.h draws),
+// html_report.h, console_table.cpp (the terminal table).
 #pragma once
 
 #include <cstdint>
