@@ -40,6 +40,7 @@ add_library(swarm_dashboard
   path_decimator.cpp
   fsm_timeline.cpp
   trial_model.cpp
+  trial_json.cpp
   log_follower.cpp
   dashboard_server.cpp
   dashboard_command.cpp

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "ground_station/dashboard/query_params.h"
+#include "ground_station/dashboard/trial_json.h"
 #include "ground_station/dashboard/web_assets.h"
 #include "common/json_writer.h"
 
@@ -133,7 +134,7 @@ void DashboardServer::Impl::Stream(const httplib::Request&, httplib::Response& r
           *seen = seq;
           std::lock_guard<std::mutex> lock(follower->mutex());
           if (follower->model() != nullptr) {
-            message = "event: update\ndata: " + follower->model()->UpdateJson(follower->epoch()) + "\n\n";
+            message = "event: update\ndata: " + UpdateJson(*follower->model(), follower->epoch()) + "\n\n";
           }
         } else if (std::chrono::steady_clock::now() - *last_write > std::chrono::seconds(10)) {
           message = ": keep-alive\n\n";  // lets a dead connection be noticed
@@ -189,7 +190,7 @@ void DashboardServer::Impl::Routes() {
     if (!q.ok()) return SendError(res, 400, q.error());
     Render(res, [this](const TrialModel& m) {
       // The epoch goes with the trial so the page can tell a rebuilt model.
-      std::string doc = m.TrialJson();
+      std::string doc = TrialJson(m);
       doc.insert(1, "\"epoch\":" + std::to_string(follower->epoch()) + ",\"log_path\":\"" +
                         JsonEscape(follower->log_path()) + "\",");
       return doc;
@@ -199,12 +200,12 @@ void DashboardServer::Impl::Routes() {
     QueryReader q(req.params, {"after"});
     const int64_t after = q.Int("after", 0, 0, INT64_MAX);
     if (!q.ok()) return SendError(res, 400, q.error());
-    Render(res, [after](const TrialModel& m) { return m.CoverageJson(static_cast<uint64_t>(after)); });
+    Render(res, [after](const TrialModel& m) { return CoverageJson(m, static_cast<uint64_t>(after)); });
   });
   http.Get("/api/coverage_map", [this](const httplib::Request& req, httplib::Response& res) {
     QueryReader q(req.params, {});
     if (!q.ok()) return SendError(res, 400, q.error());
-    Render(res, [](const TrialModel& m) { return m.CoverageMapJson(); });
+    Render(res, [](const TrialModel& m) { return CoverageMapJson(m); });
   });
   const auto robot_param = [this](QueryReader& q, httplib::Response& res, std::string* robot) {
     *robot = q.Id("robot", "");
@@ -226,12 +227,12 @@ void DashboardServer::Impl::Routes() {
     const int64_t after = q.Int("after", 0, 0, INT64_MAX);
     std::string robot;
     if (!robot_param(q, res, &robot)) return;
-    Render(res, [after, robot](const TrialModel& m) { return m.TracksJson(static_cast<uint64_t>(after), robot); });
+    Render(res, [after, robot](const TrialModel& m) { return TracksJson(m, static_cast<uint64_t>(after), robot); });
   });
   http.Get("/api/robots", [this](const httplib::Request& req, httplib::Response& res) {
     QueryReader q(req.params, {});
     if (!q.ok()) return SendError(res, 400, q.error());
-    Render(res, [](const TrialModel& m) { return m.RobotsJson(); });
+    Render(res, [](const TrialModel& m) { return RobotsJson(m); });
   });
   http.Get("/api/fsm", [this](const httplib::Request& req, httplib::Response& res) {
     QueryReader q(req.params, {"bins", "t0_s", "t1_s"});
@@ -242,7 +243,7 @@ void DashboardServer::Impl::Routes() {
     if (q.ok() && has_t0 && has_t1 && t1 <= t0) return SendError(res, 400, "query parameter 't1_s' must be > 't0_s'");
     if (!q.ok()) return SendError(res, 400, q.error());
     Render(res, [=](const TrialModel& m) {
-      return m.FsmJson(bins, has_t0 ? std::optional<double>(t0) : std::nullopt,
+      return FsmJson(m, bins, has_t0 ? std::optional<double>(t0) : std::nullopt,
                        has_t1 ? std::optional<double>(t1) : std::nullopt);
     });
   });
@@ -252,7 +253,7 @@ void DashboardServer::Impl::Routes() {
     const int limit = static_cast<int>(q.Int("limit", 200, 1, 5000));
     std::string robot;
     if (!robot_param(q, res, &robot)) return;
-    Render(res, [=](const TrialModel& m) { return m.EventsJson(after, limit, robot); });
+    Render(res, [=](const TrialModel& m) { return EventsJson(m, after, limit, robot); });
   });
   http.Get("/api/stream", [this](const httplib::Request& req, httplib::Response& res) {
     QueryReader q(req.params, {});

@@ -11,6 +11,7 @@
 #include "ground_station/dashboard/test_temp_log.h"
 #include "ground_station/dashboard/sim_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
+#include "ground_station/dashboard/trial_json.h"
 #include "ground_station/log/log_writer.h"
 
 namespace swarm::dashboard {
@@ -50,7 +51,7 @@ TEST(LogFollower, FinishedLogGivesTheWholeTrial) {
   EXPECT_FALSE(m.live());
   EXPECT_NEAR(1e-9 * static_cast<double>(m.t_end_ns()), 30.0, 0.05);
   EXPECT_GT(m.coverage_now(), 0.05);
-  const Json robots = JsonParser::Parse(m.RobotsJson());
+  const Json robots = JsonParser::Parse(RobotsJson(m));
   ASSERT_EQ(robots["robots"].size(), 3u);
   for (const Json& r : robots["robots"].arr) {
     EXPECT_EQ(r["kind"].str, "SIM");
@@ -59,7 +60,7 @@ TEST(LogFollower, FinishedLogGivesTheWholeTrial) {
     EXPECT_NEAR(r["alignment"]["scale"].num, 1.2, 0.03);
     EXPECT_FALSE(r["memory_size"].is_null());
   }
-  const Json trial = JsonParser::Parse(m.TrialJson());
+  const Json trial = JsonParser::Parse(TrialJson(m));
   EXPECT_EQ(trial["trial_id"].str, "synthetic");
   EXPECT_EQ(trial["arena"]["outer"].size(), 4u);
   EXPECT_EQ(trial["clock"].str, "shared_source_clock");
@@ -94,7 +95,7 @@ TEST(LogFollower, GrowingLogIsFollowedWithoutRebuilding) {
   EXPECT_NEAR(1e-9 * static_cast<double>(f.model()->t_end_ns()), 12.0, 0.05);
   EXPECT_GT(f.model()->stamps().tracks, before.tracks);
   EXPECT_GT(f.model()->stamps().events, before.events);
-  const Json events = JsonParser::Parse(f.model()->EventsJson(0, 5000, ""));
+  const Json events = JsonParser::Parse(EventsJson(*f.model(), 0, 5000, ""));
   EXPECT_EQ(events["events"].arr.back()["detail"].str, "marker-1");
 }
 
@@ -107,13 +108,13 @@ TEST(LogFollower, ArenaCommittedAfterTheFirstPollIsPickedUp) {
   PollAll(f);
   {
     std::lock_guard<std::mutex> lock(f.mutex());
-    EXPECT_EQ(JsonParser::Parse(f.model()->CoverageMapJson())["cols"].num, 0);
+    EXPECT_EQ(JsonParser::Parse(CoverageMapJson(*f.model()))["cols"].num, 0);
   }
   WriteTestTrialHeader(writer, "late", 1.0, 1.0, 10.0, 1, 1'000'000'000);
   PollAll(f);
   std::lock_guard<std::mutex> lock(f.mutex());
-  EXPECT_EQ(JsonParser::Parse(f.model()->CoverageMapJson())["cols"].num, 100);
-  EXPECT_EQ(JsonParser::Parse(f.model()->TrialJson())["trial_id"].str, "late");
+  EXPECT_EQ(JsonParser::Parse(CoverageMapJson(*f.model()))["cols"].num, 100);
+  EXPECT_EQ(JsonParser::Parse(TrialJson(*f.model()))["trial_id"].str, "late");
 }
 
 TEST(LogFollower, RecorderAlignedClockPutsSourcesOnTheTrialAxis) {
@@ -128,13 +129,13 @@ TEST(LogFollower, RecorderAlignedClockPutsSourcesOnTheTrialAxis) {
   LogFollower f(o.path, FollowerOptions{});
   PollAll(f);
   std::lock_guard<std::mutex> lock(f.mutex());
-  const Json trial = JsonParser::Parse(f.model()->TrialJson());
+  const Json trial = JsonParser::Parse(TrialJson(*f.model()));
   EXPECT_EQ(trial["clock"].str, "recorder_aligned");
   EXPECT_NEAR(trial["t_end_s"].num, 10.0, 0.1);
-  const Json tracks = JsonParser::Parse(f.model()->TracksJson(0, ""));
-  ASSERT_EQ(tracks["robots"].size(), 2u) << f.model()->TracksJson(0, "").substr(0, 400);
+  const Json tracks = JsonParser::Parse(TracksJson(*f.model(), 0, ""));
+  ASSERT_EQ(tracks["robots"].size(), 2u) << TracksJson(*f.model(), 0, "").substr(0, 400);
   for (const auto& [id, r] : tracks["robots"].obj) {
-    ASSERT_GT(r["truth"].size(), 3u) << id << f.model()->RobotsJson().substr(0, 1500);
+    ASSERT_GT(r["truth"].size(), 3u) << id << RobotsJson(*f.model()).substr(0, 1500);
     EXPECT_NEAR(r["truth"][0].num, 0.0, 0.1) << id;  // first truth at START, not at the mocap epoch
   }
 }
@@ -154,7 +155,7 @@ TEST(LogFollower, ShortSimulatorTrialShowsEveryPanel) {
   EXPECT_NEAR(1e-9 * static_cast<double>(m.t_end_ns()), 20.0, 0.1);
   EXPECT_GT(m.coverage_now(), 0.02);
   EXPECT_GT(m.coverage_points(), 30u);
-  const Json robots = JsonParser::Parse(m.RobotsJson());
+  const Json robots = JsonParser::Parse(RobotsJson(m));
   ASSERT_EQ(robots["robots"].size(), 4u);
   for (const Json& r : robots["robots"].arr) {
     EXPECT_EQ(r["kind"].str, "SIM");
@@ -163,9 +164,9 @@ TEST(LogFollower, ShortSimulatorTrialShowsEveryPanel) {
     EXPECT_GT(r["truth_rows"].num, 1900);     // 100 Hz
     EXPECT_EQ(r["alignment"]["status"].str, "ok") << r["robot_id"].str << ": " << r["alignment"]["detail"].str;
   }
-  const Json fsm = JsonParser::Parse(m.FsmJson(100, std::nullopt, std::nullopt));
+  const Json fsm = JsonParser::Parse(FsmJson(m, 100, std::nullopt, std::nullopt));
   EXPECT_GE(fsm["states"].size(), 3u);  // the controller walks through several states
-  const Json trial = JsonParser::Parse(m.TrialJson());
+  const Json trial = JsonParser::Parse(TrialJson(m));
   EXPECT_EQ(trial["clock"].str, "shared_source_clock");
 }
 

@@ -1,5 +1,6 @@
 // TrialModel: the dashboard's in-memory, DOWNSAMPLED view of one trial log,
-// fed row by row as the log grows, and rendered as the JSON the page reads.
+// fed row by row as the log grows. trial_json.h renders it as the JSON the
+// page reads; this file only ingests and keeps.
 //
 // What it keeps (and why it stays small for 50 robots at 100 Hz):
 //   * truth and odometry paths per robot, decimated by PathDecimator (1 cm /
@@ -68,47 +69,7 @@ struct ResourceStamps {
 
 class TrialModel {
  public:
-  // `arena` from the log (LogReader::Arena()); `clock` estimated from the
-  // log's first samples.
-  TrialModel(const ModelOptions& options, const analysis::ArenaPolygon& arena, const analysis::TrialClock& clock);
-
-  // Ingestion, in log order (rows as the recorder library's LogReader gives them).
-  void SetTrial(const log::TrialRow& trial, int64_t schema_version);
-  void SetAgents(const std::vector<log::AgentRow>& agents);
-  void AddTelemetry(const analysis::OdomSample& row);
-  void AddMocap(const analysis::TruthSample& row);
-  void AddEvent(const analysis::EventSample& row);
-  // The robot's latest telemetry memory_size (not part of OdomSample).
-  void SetMemorySize(const std::string& robot_id, int64_t memory_size);
-  // After a batch: records the coverage map times, refits alignment when due.
-  // `force_align` refits now (a finished log's final state).
-  void EndBatch(bool force_align);
-
-  // JSON documents (see README.md "Endpoints").
-  std::string TrialJson() const;
-  std::string CoverageJson(uint64_t after) const;
-  std::string CoverageMapJson() const;
-  std::string TracksJson(uint64_t after, const std::string& robot) const;
-  std::string RobotsJson() const;
-  std::string FsmJson(int bins, std::optional<double> t0_s, std::optional<double> t1_s) const;
-  std::string EventsJson(int64_t after_id, int limit, const std::string& robot) const;
-  // {"stamps":{...},"t_end_s":...,"live":...}: the SSE payload.
-  std::string UpdateJson(uint64_t epoch) const;
-
-  const ResourceStamps& stamps() const { return stamps_; }
-  // Latest trial time seen in any stream, ns since START.
-  int64_t t_end_ns() const { return t_end_ns_; }
-  bool live() const { return trial_ && !trial_->stop_ns; }
-  bool HasRobot(const std::string& robot_id) const { return robots_.count(robot_id) != 0; }
-  std::vector<std::string> robot_ids() const;
-  size_t coverage_points() const { return coverage_.size(); }
-  std::optional<double> t95_s() const { return grid_ ? grid_->t_target_s() : std::nullopt; }
-  double coverage_now() const { return grid_ ? grid_->coverage() : 0.0; }
-  // Raw rows ingested (all tables), for tests and logs.
-  int64_t rows_ingested() const { return rows_ingested_; }
-  const std::string& arena_error() const { return arena_error_; }
-
- private:
+  // One robot as the model keeps it.
   struct Robot {
     std::string robot_id;
     log::AgentRow agent;  // empty fields until the agents table names it
@@ -136,17 +97,72 @@ class TrialModel {
     std::vector<Handover> handovers;
     Robot(const std::string& id, const ModelOptions& o) : robot_id(id), truth(o.truth_path), odom(o.odom_path) {}
   };
+  // One C(t) point (t_s since START), with the stamp it was added under.
   struct CoverageItem {
     double t_s;
     double coverage;
     uint64_t stamp;
   };
+  // One event as the model keeps it.
   struct EventItem {
     analysis::EventSample row;
     int64_t id;    // 1-based order of arrival in this model
     int64_t t_ns;  // trial time
   };
 
+
+  // `arena` from the log (LogReader::Arena()); `clock` estimated from the
+  // log's first samples.
+  TrialModel(const ModelOptions& options, const analysis::ArenaPolygon& arena, const analysis::TrialClock& clock);
+
+  // Ingestion, in log order (rows as the recorder library's LogReader gives them).
+  void SetTrial(const log::TrialRow& trial, int64_t schema_version);
+  void SetAgents(const std::vector<log::AgentRow>& agents);
+  void AddTelemetry(const analysis::OdomSample& row);
+  void AddMocap(const analysis::TruthSample& row);
+  void AddEvent(const analysis::EventSample& row);
+  // The robot's latest telemetry memory_size (not part of OdomSample).
+  void SetMemorySize(const std::string& robot_id, int64_t memory_size);
+  // After a batch: records the coverage map times, refits alignment when due.
+  // `force_align` refits now (a finished log's final state).
+  void EndBatch(bool force_align);
+
+  const ResourceStamps& stamps() const { return stamps_; }
+  // Latest trial time seen in any stream, ns since START.
+  int64_t t_end_ns() const { return t_end_ns_; }
+  bool live() const { return trial_ && !trial_->stop_ns; }
+  bool HasRobot(const std::string& robot_id) const { return robots_.count(robot_id) != 0; }
+  std::vector<std::string> robot_ids() const;
+  size_t coverage_points() const { return coverage_.size(); }
+  std::optional<double> t95_s() const { return grid_ ? grid_->t_target_s() : std::nullopt; }
+  double coverage_now() const { return grid_ ? grid_->coverage() : 0.0; }
+  // Raw rows ingested (all tables), for tests and logs.
+  int64_t rows_ingested() const { return rows_ingested_; }
+  const std::string& arena_error() const { return arena_error_; }
+
+  // What the views read (trial_json.h).
+  const ModelOptions& options() const { return options_; }
+  const analysis::TrialClock& clock() const { return clock_; }
+  const std::optional<log::TrialRow>& trial() const { return trial_; }
+  int64_t schema_version() const { return schema_version_; }
+  const analysis::ArenaPolygon& arena() const { return arena_; }
+  // Null when the arena is missing or invalid (arena_error() says why).
+  const analysis::CoverageGrid* grid() const { return grid_.get(); }
+  // Trial time (s) cell (i, j) of grid() was first covered, < 0 while not covered.
+  float FirstCoveredS(int i, int j) const {
+    return first_covered_s_[static_cast<size_t>(j) * static_cast<size_t>(grid_->cols()) + static_cast<size_t>(i)];
+  }
+  const std::map<std::string, std::unique_ptr<Robot>>& robots() const { return robots_; }
+  // FSM state names in order of first appearance (FsmTimeline values index them).
+  const std::vector<std::string>& state_names() const { return state_names_; }
+  const std::vector<CoverageItem>& coverage_series() const { return coverage_; }
+  // The newest events (at most options().max_events), in arrival order.
+  const std::vector<EventItem>& events() const { return events_; }
+  int64_t events_total() const { return events_total_; }
+  // Recorder clock (ns) of the newest row of any table.
+  int64_t max_recv_ns() const { return max_recv_ns_; }
+
+ private:
   Robot& RobotFor(const std::string& robot_id);
   Robot* RobotForSubject(const std::string& subject);
   void AddHandover(Robot& r, const analysis::EventSample& row, int64_t t_ns);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ground_station/dashboard/json_test_util.h"
+#include "ground_station/dashboard/trial_json.h"
 
 namespace swarm::dashboard {
 namespace {
@@ -62,12 +63,12 @@ TEST_F(TrialModelTest, CoverageMatchesTheAnalysisGridAndT95IsReported) {
   ASSERT_TRUE(model_.t95_s().has_value());
   EXPECT_EQ(*model_.t95_s(), *reference.t_target_s());
 
-  const Json doc = JsonParser::Parse(model_.CoverageJson(0));
+  const Json doc = JsonParser::Parse(CoverageJson(model_, 0));
   EXPECT_EQ(doc["t_s"].size(), reference.series().size());
   EXPECT_EQ(doc["total_points"].num, static_cast<double>(reference.series().size()));
   EXPECT_NEAR(doc["t95_s"].num, *reference.t_target_s(), 1e-3);
   // Nothing newer than the current stamp.
-  const Json none = JsonParser::Parse(model_.CoverageJson(static_cast<uint64_t>(doc["stamp"].num)));
+  const Json none = JsonParser::Parse(CoverageJson(model_, static_cast<uint64_t>(doc["stamp"].num)));
   EXPECT_EQ(none["t_s"].size(), 0u);
 }
 
@@ -77,7 +78,7 @@ TEST_F(TrialModelTest, CoverageMapHoldsFirstCoveredTimes) {
   model_.EndBatch(false);
   for (int i = 0; i <= 50; ++i) model_.AddMocap(Truth("r1", 5000 * kMs + i * 20 * kMs, 0.5 + i * 0.01, 0.25));
   model_.EndBatch(false);
-  const Json map = JsonParser::Parse(model_.CoverageMapJson());
+  const Json map = JsonParser::Parse(CoverageMapJson(model_));
   ASSERT_EQ(map["cols"].num, 100);
   ASSERT_EQ(map["rows"].num, 50);
   // Decode the base64 uint16 cells.
@@ -127,7 +128,7 @@ TEST_F(TrialModelTest, TracksAreDecimatedAndIncremental) {
     if (i % 5 == 0) model_.AddTelemetry(Odom("r1", i * 10 * kMs, i * 0.0008, 0.0, wire::FsmState::kMoving));
   }
   model_.EndBatch(false);
-  const Json all = JsonParser::Parse(model_.TracksJson(0, ""));
+  const Json all = JsonParser::Parse(TracksJson(model_, 0, ""));
   const Json& r1 = all["robots"]["r1"];
   EXPECT_EQ(r1["truth_raw"].num, 1001);
   const size_t truth_points = r1["truth"].size() / 3;
@@ -137,7 +138,7 @@ TEST_F(TrialModelTest, TracksAreDecimatedAndIncremental) {
   // After the stamp: only what comes later.
   const auto stamp = static_cast<uint64_t>(all["stamp"].num);
   model_.AddMocap(Truth("r1", 10'100 * kMs, 0.95, 0.25));
-  const Json delta = JsonParser::Parse(model_.TracksJson(stamp, ""));
+  const Json delta = JsonParser::Parse(TracksJson(model_, stamp, ""));
   ASSERT_EQ(delta["robots"]["r1"]["truth"].size(), 3u);
   EXPECT_NEAR(delta["robots"]["r1"]["truth"][1].num, 0.95, 1e-9);
 }
@@ -155,7 +156,7 @@ TEST_F(TrialModelTest, AlignmentRecoversScaleAndTheGhostTransform) {
                              wire::FsmState::kMoving));
   }
   model_.EndBatch(true);
-  const Json doc = JsonParser::Parse(model_.RobotsJson());
+  const Json doc = JsonParser::Parse(RobotsJson(model_));
   const Json& a = doc["robots"][0]["alignment"];
   ASSERT_EQ(a["status"].str, "ok") << a["detail"].str;
   EXPECT_NEAR(a["scale"].num, 1.5, 0.01);
@@ -163,7 +164,7 @@ TEST_F(TrialModelTest, AlignmentRecoversScaleAndTheGhostTransform) {
   EXPECT_NEAR(a["sim2"]["rotation_rad"].num, std::numbers::pi / 6, 0.01);
   EXPECT_LT(a["ate_rmse_m"].num, 0.2);  // SE(2) cannot absorb the scale
   // The ghost of the last odometry point, R^T (o - t) / s, lands on the truth.
-  const Json tracks = JsonParser::Parse(model_.TracksJson(0, "r1"));
+  const Json tracks = JsonParser::Parse(TracksJson(model_, 0, "r1"));
   const Json& odom = tracks["robots"]["r1"]["odom"];
   const Json& truth = tracks["robots"]["r1"]["truth"];
   const size_t n = odom.size() / 3 - 1;
@@ -192,22 +193,22 @@ TEST_F(TrialModelTest, FsmAndEventsAndCollisionCounts) {
   model_.AddEvent(e);
   model_.EndBatch(false);
 
-  const Json fsm = JsonParser::Parse(model_.FsmJson(4, 0.0, 4.0));
+  const Json fsm = JsonParser::Parse(FsmJson(model_, 4, 0.0, 4.0));
   ASSERT_EQ(fsm["states"].size(), 2u);
   const Json& bins = fsm["robots"]["r1"];
   ASSERT_EQ(bins.size(), 4u);
   EXPECT_EQ(fsm["states"][static_cast<size_t>(bins[0].num)].str, "TURNING");
   EXPECT_EQ(fsm["states"][static_cast<size_t>(bins[2].num)].str, "MOVING");
 
-  const Json events = JsonParser::Parse(model_.EventsJson(0, 10, ""));
+  const Json events = JsonParser::Parse(EventsJson(model_, 0, 10, ""));
   ASSERT_EQ(events["events"].size(), 2u);
   EXPECT_EQ(events["events"][1]["kind"].str, "CAMERA_RESULT");
   EXPECT_EQ(events["events"][1]["detail"].str, "wall");
   EXPECT_NEAR(events["events"][0]["t_s"].num, 2.0, 1e-9);
-  const Json after = JsonParser::Parse(model_.EventsJson(1, 10, ""));
+  const Json after = JsonParser::Parse(EventsJson(model_, 1, 10, ""));
   EXPECT_EQ(after["events"].size(), 1u);
 
-  const Json robots = JsonParser::Parse(model_.RobotsJson());
+  const Json robots = JsonParser::Parse(RobotsJson(model_));
   EXPECT_EQ(robots["robots"][0]["collisions"].num, 1);
   EXPECT_EQ(robots["robots"][0]["collisions_boundary"].num, 1);
   EXPECT_EQ(robots["robots"][0]["fsm_state"].str, "MOVING");
@@ -217,7 +218,7 @@ TEST(TrialModel, NoArenaMeansNoCoverageButStillTracks) {
   TrialModel model(ModelOptions{}, analysis::ArenaPolygon{}, SharedClock());
   model.AddMocap(Truth("r1", 0, 0.1, 0.1));
   model.EndBatch(false);
-  const Json map = JsonParser::Parse(model.CoverageMapJson());
+  const Json map = JsonParser::Parse(CoverageMapJson(model));
   EXPECT_EQ(map["cols"].num, 0);
   EXPECT_FALSE(map["error"].str.empty());
   EXPECT_TRUE(model.HasRobot("r1"));
