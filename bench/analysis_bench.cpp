@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   o.occluded_fraction = 0.02;
   o.misclassify_fraction = 0.2;
   const swarm::analysis::TrialData data = swarm::analysis::MakeSyntheticTrial(o);
-  swarm::report::TrialInfo trial;
+  swarm::spec::TrialInfo trial;
   trial.trial_id = "bench";
 
   using Clock = std::chrono::steady_clock;

@@ -8,6 +8,7 @@ add_library(swarm_spec STATIC
   controller_params_io.cpp
   sim_spec_builder.cpp
   analysis_options.cpp
+  trial_info.cpp
 )
 target_compile_options(swarm_spec PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_spec PUBLIC yaml-cpp swarm_sim swarm_json swarm_analysis robot_agent_core)

@@ -13,7 +13,7 @@ double RecordBatchTrial(const spec::TrialSpec& spec, const std::string& trial_id
   sim::SimSpec sim_spec = spec::BuildSimSpec(spec, ids, trial_id);
   if (adjust) adjust(sim_spec);
   log::LogWriter writer(log::LogWriterOptions{.path = log_path});
-  writer.WriteTrial(log::TrialInfoFromSpec(spec, trial_id), start_ns - 1'000'000'000);
+  writer.WriteTrial(spec::TrialInfoFromSpec(spec, trial_id), start_ns - 1'000'000'000);
   for (const spec::RobotSlot& slot : spec.robots) writer.WriteSlot(slot.id, spec::SlotMode::kSim, slot.mocap_subject);
   writer.MarkStart(start_ns);
   const auto at = [start_ns](int64_t t_ns) { return log::RecvTimes{.recv_ns = start_ns + t_ns, .src_ns = 0}; };

@@ -161,7 +161,7 @@ class RecordRun {
   // when a command is at hand, what the command says.
   void WriteTrialRow(const wire::TrialCommand* c, int64_t recv_ns) {
     if (trial_written_ || (!c && !spec_)) return;
-    log::TrialInfo info = spec_ ? log::TrialInfoFromSpec(*spec_, trial_) : log::TrialInfo{};
+    spec::TrialInfo info = spec_ ? spec::TrialInfoFromSpec(*spec_, trial_) : spec::TrialInfo{};
     info.trial_id = trial_;
     info.dds_vendor = a_.dds.dds;
     info.domain_id = a_.dds.domain;

@@ -37,7 +37,7 @@ wire::FsmState StateAt(const std::vector<int64_t>& contacts_ns, int64_t t_ns, in
 
 void WriteTestTrialHeader(log::LogWriter& writer, const std::string& trial_id, double width_m, double height_m,
                           double duration_s, uint64_t seed, int64_t start_ns) {
-  log::TrialInfo info;
+  spec::TrialInfo info;
   info.trial_id = trial_id;
   info.dds_vendor = "fastdds";
   info.sim_speed = 1.0;

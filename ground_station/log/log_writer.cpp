@@ -81,22 +81,6 @@ std::string Join(const std::vector<std::string>& v) {
 
 }  // namespace
 
-TrialInfo TrialInfoFromSpec(const spec::TrialSpec& spec, const std::string& trial_id) {
-  TrialInfo info;
-  info.trial_id = trial_id;
-  info.spec_path = spec.source_path;
-  info.spec_text = spec.text;
-  info.params = spec.controller;
-  info.seed = spec.sim.seed;
-  info.dds_vendor = spec.dds.vendor;
-  info.domain_id = spec.dds.domain;
-  info.sim_speed = spec.sim.speed;
-  info.duration_s = spec.stop.duration_s;
-  info.stop_coverage = spec.stop.coverage;
-  info.arena = spec.arena;
-  return info;
-}
-
 // The SQLite side: one connection and its prepared statements, used only by
 // the writer thread.
 class LogWriter::Impl {
@@ -361,7 +345,7 @@ class LogWriter::Impl {
   }
 
   bool Insert(const TrialRow& r) {
-    const TrialInfo& t = r.info;
+    const spec::TrialInfo& t = r.info;
     Statement q = db_.Prepare(
         "INSERT INTO trial(trial_id,spec_path,spec_text,params_json,seed,dds_vendor,domain_id,sim_speed,duration_s,"
         "stop_coverage,arena_json,x_min_m,y_min_m,x_max_m,y_max_m,created_ns) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?) "
@@ -375,7 +359,7 @@ class LogWriter::Impl {
     q.BindInt(5, static_cast<int64_t>(t.seed));
     q.BindText(6, t.dds_vendor);
     q.BindInt(7, t.domain_id);
-    if (t.sim_speed >= 0) q.BindDouble(8, t.sim_speed);
+    if (t.sim_speed) q.BindDouble(8, *t.sim_speed);
     q.BindDouble(9, t.duration_s);
     if (t.stop_coverage > 0) q.BindDouble(10, t.stop_coverage);
     q.BindText(11, arena);
@@ -604,7 +588,7 @@ void LogWriter::Append(const wire::MocapPose& s, const RecvTimes& t) { Push(Samp
 void LogWriter::Append(const wire::RobotEvent& s, const RecvTimes& t) { Push(Sample<wire::RobotEvent>{s, t}); }
 void LogWriter::Append(const wire::AgentStatus& s, const RecvTimes& t) { Push(Sample<wire::AgentStatus>{s, t}); }
 void LogWriter::Append(const wire::TrialCommand& s, const RecvTimes& t) { Push(Sample<wire::TrialCommand>{s, t}); }
-void LogWriter::WriteTrial(const TrialInfo& info, int64_t created_ns) {
+void LogWriter::WriteTrial(const spec::TrialInfo& info, int64_t created_ns) {
   Push(std::make_unique<TrialRow>(TrialRow{info, created_ns}));
 }
 void LogWriter::MarkStart(int64_t start_ns) { Push(StartRow{start_ns}); }

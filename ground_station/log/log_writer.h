@@ -29,6 +29,7 @@
 #include <variant>
 #include <vector>
 
+#include "spec/trial_info.h"
 #include "spec/trial_spec.h"
 #include "idl/wire_types.h"
 
@@ -49,24 +50,6 @@ struct RecvTimes {
   int64_t recv_ns = 0;  // recorder clock (CLOCK_REALTIME)
   int64_t src_ns = 0;   // DDS source timestamp, 0 if unknown
 };
-
-// What the trial row holds (see schema.sql `trial`).
-struct TrialInfo {
-  std::string trial_id;
-  std::string spec_path;
-  std::string spec_text;
-  wire::ControllerParams params;
-  uint64_t seed = 0;
-  std::string dds_vendor;
-  int domain_id = 0;
-  double sim_speed = -1.0;   // < 0: no sim (NULL)
-  double duration_s = 0.0;
-  double stop_coverage = 0.0;  // 0: none (NULL)
-  spec::Arena arena;
-};
-
-// Builds TrialInfo from a validated spec.
-TrialInfo TrialInfoFromSpec(const spec::TrialSpec& spec, const std::string& trial_id);
 
 struct LogWriterOptions {
   std::string path;                          // created (with its directory) if missing
@@ -108,7 +91,7 @@ class LogWriter {
   void Append(const wire::TrialCommand& sample, const RecvTimes& times);
 
   // Trial bookkeeping (thread-safe, queued in order with the samples).
-  void WriteTrial(const TrialInfo& info, int64_t created_ns);
+  void WriteTrial(const spec::TrialInfo& info, int64_t created_ns);
   void MarkStart(int64_t start_ns);
   void MarkStop(int64_t stop_ns, const std::string& reason);
   // Robots whose TRIAL_STOP had not arrived when recording ended (empty:
@@ -148,7 +131,7 @@ class LogWriter {
   const std::string& path() const { return options_.path; }
 
  private:
-  struct TrialRow { TrialInfo info; int64_t created_ns; };
+  struct TrialRow { spec::TrialInfo info; int64_t created_ns; };
   struct StartRow { int64_t start_ns; };
   struct StopRow { int64_t stop_ns; std::string reason; };
   struct MissingStopsRow { std::string robot_ids; };

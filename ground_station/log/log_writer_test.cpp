@@ -64,7 +64,7 @@ TEST(LogWriter, RecordsInstanceIdsAndMissingTrialStops) {
     spec::TrialSpec spec = spec::ParseTrialSpec(
         "trial: t\narena: {shape: rectangle, width_m: 1, height_m: 1}\nrobots: [{id: r1, mode: real}]\n"
         "stop: {duration_s: 10}\n");
-    writer.WriteTrial(TrialInfoFromSpec(spec, "t-1"), 1);
+    writer.WriteTrial(spec::TrialInfoFromSpec(spec, "t-1"), 1);
     writer.Append(StatusOf("r1", 0x7000'0000'0000'00a1ULL), {10, 5});
     writer.MarkMissingTrialStops({"r2", "r3"});
   }
@@ -85,7 +85,7 @@ TEST(LogWriter, AVersion1LogIsReadAndUpgradedWhenContinued) {
     spec::TrialSpec spec = spec::ParseTrialSpec(
         "trial: t\narena: {shape: rectangle, width_m: 1, height_m: 1}\nrobots: [{id: r1, mode: real}]\n"
         "stop: {duration_s: 10}\n");
-    writer.WriteTrial(TrialInfoFromSpec(spec, "t-1"), 1);
+    writer.WriteTrial(spec::TrialInfoFromSpec(spec, "t-1"), 1);
     writer.Append(StatusOf("r1", 0), {10, 5});
   }
   {
@@ -131,7 +131,7 @@ TEST(LogWriter, RoundTripsEveryTopic) {
   const spec::TrialSpec spec = spec::LoadTrialSpec(std::string(SWARM_SOURCE_DIR) + "/experiments/demo.yaml");
   {
     LogWriter writer({tmp.path()});
-    writer.WriteTrial(TrialInfoFromSpec(spec, "demo-1"), 1000);
+    writer.WriteTrial(spec::TrialInfoFromSpec(spec, "demo-1"), 1000);
     writer.WriteSlot("epuck1", spec::SlotMode::kAuto, "epuck1");
     writer.MarkStart(2000);
     writer.Append(MakeTelemetry("epuck1", 7), {3000, 2999});
@@ -463,7 +463,7 @@ TEST(LogWriter, SigkilledWriterLeavesAReadableLogWithEveryCommittedRow) {
     };
     LogWriter writer(options);
     spec::TrialSpec spec = spec::LoadTrialSpec(std::string(SWARM_SOURCE_DIR) + "/experiments/demo.yaml");
-    writer.WriteTrial(TrialInfoFromSpec(spec, "killed"), 1);
+    writer.WriteTrial(spec::TrialInfoFromSpec(spec, "killed"), 1);
     writer.MarkStart(2);
     for (uint32_t i = 0;; ++i) {
       writer.Append(MakeTelemetry("r1", i), {i, 0});

@@ -25,7 +25,7 @@ ReportOutcome ReportFromLog(const ReportRequest& request) {
     out.info.sim_speed = trial->sim_speed;
     out.info.stop_reason = trial->stop_ns ? trial->stop_reason : "running or crashed (no stop recorded)";
   }
-  out.info.params = reader.TrialParams();
+  out.info.logged_params = reader.TrialParams();
   out.analysis = analysis::AnalyzeTrial(data, spec::AnalysisOptionsForSpecText(trial ? trial->spec_text : ""));
   const fs::path dir = request.out_dir.empty() ? fs::path(request.log_path).parent_path() : fs::path(request.out_dir);
   // The report links log.db; say where it really is when it lives elsewhere.

@@ -18,7 +18,7 @@ struct ReportRequest {
 
 struct ReportOutcome {
   analysis::TrialAnalysis analysis;
-  report::TrialInfo info;
+  spec::TrialInfo info;
   report::ReportFiles files;
 };
 

@@ -193,7 +193,7 @@ class TrialRun {
       writer_.reset();
       return Fail(kExitError, e.what());
     }
-    writer_->WriteTrial(log::TrialInfoFromSpec(spec_, result_.trial_id), recorder::RecorderNowNs());
+    writer_->WriteTrial(spec::TrialInfoFromSpec(spec_, result_.trial_id), recorder::RecorderNowNs());
     for (const spec::RobotSlot& slot : spec_.robots) writer_->WriteSlot(slot.id, slot.mode, slot.mocap_subject);
     {
       std::ofstream copy(fs::path(result_.run_dir) / "spec.yaml");

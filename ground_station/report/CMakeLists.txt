@@ -13,7 +13,7 @@ add_library(swarm_report
   report.cpp
 )
 target_compile_options(swarm_report PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_report PUBLIC swarm_analysis PRIVATE swarm_json swarm::opencv Threads::Threads)
+target_link_libraries(swarm_report PUBLIC swarm_analysis swarm_spec PRIVATE swarm_json swarm::opencv Threads::Threads)
 
 swarm_add_test(report_test
   SOURCES

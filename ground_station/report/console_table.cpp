@@ -8,7 +8,7 @@
 
 namespace swarm::report {
 
-void PrintSummaryTable(std::ostream& out, const analysis::TrialAnalysis& a, const TrialInfo& trial) {
+void PrintSummaryTable(std::ostream& out, const analysis::TrialAnalysis& a, const spec::TrialInfo& trial) {
   char line[256];
   std::snprintf(line, sizeof line, "trial %s: %.1f s, coverage %.1f %% (whole arena %.1f %%), T95 %s\n",
                 trial.trial_id.c_str(), a.duration_s, 100 * a.coverage_final, 100 * a.coverage_whole_final,

@@ -30,8 +30,8 @@ void WritePng(const std::filesystem::path& dir, const std::string& name, const c
 }
 
 // The body radius the trial ran with (its controller parameters), else the e-puck's.
-double RobotRadiusM(const TrialInfo& trial) {
-  for (const auto& [name, value] : trial.params) {
+double RobotRadiusM(const spec::TrialInfo& trial) {
+  for (const auto& [name, value] : trial.logged_params) {
     if (name == "robot_radius_m") return std::strtod(value.c_str(), nullptr);
   }
   return wire::ControllerParams{}.robot_radius_m;
@@ -64,7 +64,7 @@ void WriteInParallel(const std::filesystem::path& dir, const std::vector<Figure>
 
 }  // namespace
 
-std::vector<std::string> WriteFigurePngs(const TrialAnalysis& a, const TrialInfo& trial,
+std::vector<std::string> WriteFigurePngs(const TrialAnalysis& a, const spec::TrialInfo& trial,
                                          const std::filesystem::path& dir, const ReportOptions& options,
                                          ReportFiles& files) {
   const int w = options.figure_width_px;

@@ -14,7 +14,7 @@ namespace swarm::report {
 // Draws and writes every figure into `dir` (two threads), listing each in
 // `files` in a fixed order. Returns the per-robot figures' names, in order.
 // Throws std::runtime_error naming the file when one cannot be written.
-std::vector<std::string> WriteFigurePngs(const analysis::TrialAnalysis& a, const TrialInfo& trial,
+std::vector<std::string> WriteFigurePngs(const analysis::TrialAnalysis& a, const spec::TrialInfo& trial,
                                          const std::filesystem::path& dir, const ReportOptions& options,
                                          ReportFiles& files);
 

@@ -13,7 +13,7 @@ namespace {
 using analysis::RobotResult;
 using analysis::TrialAnalysis;
 
-void WriteHead(std::ostream& o, const TrialInfo& trial) {
+void WriteHead(std::ostream& o, const spec::TrialInfo& trial) {
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Trial "
     << Html(trial.trial_id) << "</title>\n<style>\n"
     << "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}\n"
@@ -29,7 +29,7 @@ void Row(std::ostream& o, const std::string& k, const std::string& v) {
 }
 
 // The headline figures and how the trial ran.
-void WriteTrialTable(std::ostream& o, const TrialAnalysis& a, const TrialInfo& trial) {
+void WriteTrialTable(std::ostream& o, const TrialAnalysis& a, const spec::TrialInfo& trial) {
   o << "<h1>Trial " << Html(trial.trial_id) << "</h1>\n<table>\n";
   Row(o, "T95 (s since START)", Opt("%.1f", a.t95_s));
   Row(o, "final coverage (coverable area)", Opt("%.2f %%", a.coverage_final, 100.0));
@@ -50,7 +50,7 @@ void WriteTrialTable(std::ostream& o, const TrialAnalysis& a, const TrialInfo& t
 }
 
 // Links to summary.json, the CSVs written so far and the log.
-void WriteDataLinks(std::ostream& o, const TrialInfo& trial, const ReportFiles& files) {
+void WriteDataLinks(std::ostream& o, const spec::TrialInfo& trial, const ReportFiles& files) {
   o << "<p>Data: <a href=\"summary.json\">summary.json</a>";
   for (const std::string& name : files.files) {
     if (name.size() > 4 && name.substr(name.size() - 4) == ".csv") o << " &middot; <a href=\"" << name << "\">" << name << "</a>";
@@ -132,7 +132,7 @@ void WriteEventsTable(std::ostream& o, const TrialAnalysis& a) {
 
 }  // namespace
 
-void WriteHtmlReport(const TrialAnalysis& a, const TrialInfo& trial, const std::filesystem::path& dir,
+void WriteHtmlReport(const TrialAnalysis& a, const spec::TrialInfo& trial, const std::filesystem::path& dir,
                      const ReportOptions& options, const std::vector<std::string>& robot_pngs, ReportFiles& files) {
   ReportFile f(dir, "report.html", files);
   std::ostream& o = f.out();
@@ -147,9 +147,9 @@ void WriteHtmlReport(const TrialAnalysis& a, const TrialInfo& trial, const std::
     for (const std::string& png : robot_pngs) o << "<p><img src=\"" << Html(png) << "\" alt=\"" << Html(png) << "\"></p>\n";
   }
   WriteEventsTable(o, a);
-  if (!trial.params.empty()) {
+  if (!trial.logged_params.empty()) {
     o << "<h2>Controller parameters</h2>\n<table>\n";
-    for (const auto& [k, v] : trial.params) Row(o, k, v);
+    for (const auto& [k, v] : trial.logged_params) Row(o, k, v);
     o << "</table>\n";
   }
   o << "<p style=\"color:#888\">Definitions: analysis/README.md.</p>\n</body></html>\n";

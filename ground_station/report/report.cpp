@@ -27,7 +27,7 @@ std::string FileSafe(const std::string& id) {
   return out;
 }
 
-ReportFiles WriteReport(const analysis::TrialAnalysis& a, const TrialInfo& trial, const std::filesystem::path& dir,
+ReportFiles WriteReport(const analysis::TrialAnalysis& a, const spec::TrialInfo& trial, const std::filesystem::path& dir,
                         const ReportOptions& options) {
   options.Validate();
   ReportFiles files;

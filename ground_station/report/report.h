@@ -1,5 +1,5 @@
-// The trial report: from a TrialAnalysis (analysis) and a
-// description of the trial, writes into one directory (runs/<trial>/):
+// The trial report: from a TrialAnalysis (analysis) and the trial's
+// TrialInfo (spec/trial_info.h), writes into one directory (runs/<trial>/):
 //   summary.json      DESIGN.md's keys (t95_s, coverage_final, arena, robots{...}) and more
 //   coverage.csv      C(t) series                      t_s, coverage
 //   alignment.csv     per robot alignment results
@@ -25,21 +25,9 @@
 #include <vector>
 
 #include "analysis/trial_analysis.h"
+#include "spec/trial_info.h"
 
 namespace swarm::report {
-
-// What the report says about the trial besides the analysis.
-struct TrialInfo {
-  std::string trial_id;
-  std::string spec_path;         // as given, may be empty
-  std::string dds_vendor;        // ground station's vendor
-  uint64_t seed = 0;
-  std::optional<double> sim_speed;  // sim speed factor, nullopt = no sim
-  std::string stop_reason;       // 'duration' | 'coverage' | 'interrupted' | ...
-  std::string log_file = "log.db";  // link target, relative to the report directory
-  // Controller parameters, name -> value text (trial_params table), shown as given.
-  std::vector<std::pair<std::string, std::string>> params;
-};
 
 struct ReportOptions {
   bool figures = true;           // PNGs (the slow part); false: JSON/CSV/HTML only
@@ -57,14 +45,14 @@ struct ReportFiles {
 
 // Writes the report into `dir` (created if missing). Throws
 // std::runtime_error naming the file when one cannot be written.
-ReportFiles WriteReport(const analysis::TrialAnalysis& analysis, const TrialInfo& trial,
+ReportFiles WriteReport(const analysis::TrialAnalysis& analysis, const spec::TrialInfo& trial,
                         const std::filesystem::path& dir, const ReportOptions& options = {});
 
 // summary.json's text.
-std::string SummaryJson(const analysis::TrialAnalysis& analysis, const TrialInfo& trial);
+std::string SummaryJson(const analysis::TrialAnalysis& analysis, const spec::TrialInfo& trial);
 
 // The end-of-run table `swarm-gs run` prints: trial line, then one row per robot.
-void PrintSummaryTable(std::ostream& out, const analysis::TrialAnalysis& analysis, const TrialInfo& trial);
+void PrintSummaryTable(std::ostream& out, const analysis::TrialAnalysis& analysis, const spec::TrialInfo& trial);
 
 // A robot id made safe for a file name ([A-Za-z0-9_.-], others become '_').
 std::string FileSafe(const std::string& id);

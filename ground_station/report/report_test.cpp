@@ -138,13 +138,13 @@ class ReportTest : public ::testing::Test {
     trial_.trial_id = "test-trial";
     trial_.seed = 42;
     trial_.sim_speed = 20.0;
-    trial_.params = {{"impact_range_m", "0.15"}, {"memory_time_s", "120"}};
+    trial_.logged_params = {{"impact_range_m", "0.15"}, {"memory_time_s", "120"}};
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::filesystem::path dir_;
   analysis::TrialData data_;
-  TrialInfo trial_;
+  spec::TrialInfo trial_;
 };
 
 TEST_F(ReportTest, SummaryJsonHasDesignKeys) {

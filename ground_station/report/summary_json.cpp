@@ -170,7 +170,7 @@ void WriteClockJson(JsonWriter& j, const TrialAnalysis& a) {
   j.EndObject();
 }
 
-void WriteTrialJson(JsonWriter& j, const TrialInfo& trial) {
+void WriteTrialJson(JsonWriter& j, const spec::TrialInfo& trial) {
   j.Key("trial").BeginObject();
   j.Field("spec_path", trial.spec_path);
   j.Field("dds_vendor", trial.dds_vendor);
@@ -179,14 +179,14 @@ void WriteTrialJson(JsonWriter& j, const TrialInfo& trial) {
   j.Field("stop_reason", trial.stop_reason);
   j.Field("log_file", trial.log_file);
   j.Key("params").BeginObject();
-  for (const auto& [k, v] : trial.params) j.Field(k, v);
+  for (const auto& [k, v] : trial.logged_params) j.Field(k, v);
   j.EndObject();
   j.EndObject();
 }
 
 }  // namespace
 
-std::string SummaryJson(const TrialAnalysis& a, const TrialInfo& trial) {
+std::string SummaryJson(const TrialAnalysis& a, const spec::TrialInfo& trial) {
   JsonWriter j(JsonWriter::Layout::kIndented);
   j.BeginObject();
   j.IntField("summary_version", 1);
