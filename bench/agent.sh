@@ -5,8 +5,9 @@
 # up, no trial) per body and camera setting, waits for it to settle and reads
 # /proc/PID/status and /proc/PID/maps. One line per case:
 #   agent_footprint body=B camera=on|off vmrss_kb=N vmhwm_kb=N libs=N binary_kb=N
-# then the 100 Hz loop over AGENT_LOOP_S seconds (default 60):
-#   agent_loop period_p50_us=N period_p99_us=N period_max_us=N overruns=N
+# then the 100 Hz loop over AGENT_LOOP_S seconds (default 60), under normal
+# scheduling and (when permitted) SCHED_FIFO 50 as `--loop-priority 50` runs it:
+#   agent_loop period_p50_us=N period_p99_us=N period_max_us=N overruns=N sched=other|fifo50
 # Asserts nothing. Hardware is faked at the device boundary (fake dsPIC,
 # fake e-puck2 I2C endpoint, fake V4L2 device); the capture, classifier,
 # codecs and DDS are the real code.
@@ -59,4 +60,6 @@ measure replay off --replay "$script"
 rm -f "$script"
 
 cmake --build "$BUILD" -j "${SWARM_JOBS:-2}" --target agent_loop_bench >/dev/null
-"$BUILD/bench/agent_loop_bench" "${AGENT_LOOP_S:-60}"
+"$BUILD/bench/agent_loop_bench" "${AGENT_LOOP_S:-60}" 0
+"$BUILD/bench/agent_loop_bench" "${AGENT_LOOP_S:-60}" 50 ||
+  echo "agent_loop sched=fifo50 error=not permitted here (needs root or CAP_SYS_NICE)"

@@ -2,17 +2,19 @@
 // body (fake dsPIC) with the camera on (fake V4L2 device, real capture and
 // classifier on a worker thread): the period between consecutive Exchange()
 // calls while a trial runs. Prints one line for bench/agent.sh:
-//   agent_loop period_p50_us=N period_p99_us=N period_max_us=N overruns=N
-// Usage: agent_loop_bench [seconds=60]
+//   agent_loop period_p50_us=N period_p99_us=N period_max_us=N overruns=N sched=other|fifoP
+// Usage: agent_loop_bench [seconds=60] [loop_priority=0]  (robot_agent --loop-priority)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "robot_agent/agent/agent_core.h"
 #include "robot_agent/agent/agent_loop.h"
+#include "robot_agent/agent/loop_priority.h"
 #include "robot_agent/body/body_registry.h"
 
 namespace {
@@ -52,6 +54,11 @@ class TimedBody final : public body::Body {
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 60.0;
+  const int priority = argc > 2 ? std::atoi(argv[2]) : 0;
+  if (const std::string why = agent::SetLoopThreadPriority(priority); !why.empty()) {
+    std::fprintf(stderr, "agent_loop_bench: %s\n", why.c_str());
+    return 1;
+  }
   body::BodyContext context;
   context.robot_id = "epuck-bench";
   context.options = {{"spi", "fake"}, {"camera", "fake"}};
@@ -83,8 +90,9 @@ int main(int argc, char** argv) {
   }
   std::sort(periods.begin(), periods.end());
   auto pct = [&](double q) { return periods[static_cast<std::size_t>(q * (periods.size() - 1))] / 1000; };
-  std::printf("agent_loop period_p50_us=%lld period_p99_us=%lld period_max_us=%lld overruns=%u\n",
+  const std::string sched = priority == 0 ? "other" : "fifo" + std::to_string(priority);
+  std::printf("agent_loop period_p50_us=%lld period_p99_us=%lld period_max_us=%lld overruns=%u sched=%s\n",
               static_cast<long long>(pct(0.5)), static_cast<long long>(pct(0.99)),
-              static_cast<long long>(periods.back() / 1000), loop.overruns());
+              static_cast<long long>(periods.back() / 1000), loop.overruns(), sched.c_str());
   return 0;
 }

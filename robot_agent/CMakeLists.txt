@@ -35,6 +35,7 @@ add_library(robot_agent_core STATIC
   agent/agent_loop.cpp
   agent/agent_config.cpp
   agent/calibration_file.cpp
+  agent/loop_priority.cpp
   agent/queued_sink.cpp
   agent/virtual_ir_mixer.cpp
 )
@@ -62,6 +63,7 @@ set(ROBOT_AGENT_TEST_SOURCES
   agent/calibration_file_test.cpp
   agent/agent_core_test.cpp
   agent/agent_loop_test.cpp
+  agent/loop_priority_test.cpp
   agent/queued_sink_test.cpp
   agent/virtual_ir_mixer_test.cpp
   body/replay_body_test.cpp

@@ -38,9 +38,15 @@ AgentConfig LoadAgentConfig(const std::string& path) {
         if (!(config.max_late_ms >= 10.0)) {
           throw std::invalid_argument(where(v, key) + " = " + v.as<std::string>() + ": must be >= 10");
         }
+      } else if (key == "loop_priority") {
+        config.loop_priority = v.as<int>();
+        if (config.loop_priority < 0 || config.loop_priority > 99) {
+          throw std::invalid_argument(where(v, key) + " = " + v.as<std::string>() +
+                                      ": must be 0 (normal) or 1..99 (SCHED_FIFO)");
+        }
       } else {
         throw std::invalid_argument(where(kv.first, key) +
-                                    ": unknown key (telemetry_rate_hz, mocap_subject, max_late_ms)");
+                                    ": unknown key (telemetry_rate_hz, mocap_subject, max_late_ms, loop_priority)");
       }
     } catch (const YAML::Exception&) {
       throw std::invalid_argument(where(v, key) + ": not a valid value");

@@ -16,6 +16,8 @@ struct AgentConfig {
   double telemetry_rate_hz = 20.0;
   std::string mocap_subject;
   double max_late_ms = 250.0;
+  // The control loop thread's scheduling: 0 normal, 1..99 SCHED_FIFO (loop_priority.h).
+  int loop_priority = 0;
 };
 
 // Reads the `agent:` section if present (a missing file section keeps the

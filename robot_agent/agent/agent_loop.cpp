@@ -6,13 +6,11 @@
 #include <exception>
 #include <string>
 
+#include "common/clock.h"
+
 namespace swarm::agent {
 
-int64_t MonotonicClock::NowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+int64_t MonotonicClock::NowNs() { return common::MonotonicNowNs(); }
 
 void MonotonicClock::SleepUntilNs(int64_t t_ns) {
   timespec ts{};

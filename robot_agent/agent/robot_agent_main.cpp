@@ -28,6 +28,7 @@
 #include "robot_agent/agent/agent_core.h"
 #include "robot_agent/agent/agent_loop.h"
 #include "robot_agent/agent/dds_agent_io.h"
+#include "robot_agent/agent/loop_priority.h"
 #include "robot_agent/agent/queued_sink.h"
 #include "robot_agent/agent/virtual_ir_mixer.h"
 #include "swarm_dds/dds_cli.h"
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   std::string robot_id, body_name, config_file, replay_file, mocap_subject;
   common::DdsCliOptions dds_options;
   double telemetry_hz = 0.0;
+  int loop_priority = -1;
   std::vector<std::string> body_opts;
   bool check_hardware = false;
   // --id and --body are required to run the agent; --check-hardware needs
@@ -66,6 +68,9 @@ int main(int argc, char** argv) {
   app.add_option("--replay", replay_file, "replay body: the sensor script (same as --body-opt script=FILE)");
   app.add_option("--body-opt", body_opts, "body option key=value (repeatable)");
   app.add_option("--telemetry-hz", telemetry_hz, "telemetry rate, (0, 100] Hz (default 20, or agent.telemetry_rate_hz)");
+  app.add_option("--loop-priority", loop_priority,
+                 "control loop thread: 0 normal scheduling, 1..99 SCHED_FIFO (default 0, or agent.loop_priority)")
+      ->check(CLI::Range(0, agent::kMaxLoopPriority));
   app.add_option("--mocap-subject", mocap_subject, "mocap subject carrying this robot's markers");
   app.add_flag("--check-hardware", check_hardware,
                "probe the body and its camera, print what works, exit (0: all good, 1: something failed); no DDS");
@@ -85,6 +90,7 @@ int main(int argc, char** argv) {
     if (!config_file.empty()) config = agent::LoadAgentConfig(config_file);
     if (telemetry_hz != 0.0) config.telemetry_rate_hz = telemetry_hz;
     if (!mocap_subject.empty()) config.mocap_subject = mocap_subject;
+    if (loop_priority >= 0) config.loop_priority = loop_priority;
     core_options.telemetry_rate_hz = config.telemetry_rate_hz;
     agent::ValidateAgentCoreOptions(core_options);
     if (!calibration_file.empty()) {
@@ -164,6 +170,12 @@ int main(int argc, char** argv) {
     agent::AgentLoopOptions loop_options;
     loop_options.max_late_ns = static_cast<int64_t>(config.max_late_ms * 1e6);
     agent::AgentLoop loop(*body, core, commands, clock, loop_options, &virtual_ir);
+    // Last, so the DDS and camera threads already running keep normal scheduling.
+    if (const std::string why = agent::SetLoopThreadPriority(config.loop_priority); !why.empty()) {
+      spdlog::warn("control loop under normal scheduling: {}", why);
+    } else if (config.loop_priority > 0) {
+      spdlog::info("control loop under SCHED_FIFO priority {}", config.loop_priority);
+    }
     rc = loop.Run([] { return common::StopRequested(); });
     common::SetShutdownStage("sending the last samples (DDS sample queue)");
     spdlog::info("robot_agent {} exiting: {} overruns, {} telemetry dropped, {} DDS write failures, {} virtual IR samples",

@@ -1,16 +1,10 @@
 #include "robot_agent/camera/async_camera.h"
 
-#include <chrono>
 #include <stdexcept>
 
-namespace swarm::camera {
+#include "common/clock.h"
 
-namespace {
-int64_t NowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-}  // namespace
+namespace swarm::camera {
 
 AsyncCamera::AsyncCamera(std::unique_ptr<FrameSource> source, const ClassifierConfig& classifier, int flush_frames)
     : source_(std::move(source)), classifier_(classifier), flush_frames_(flush_frames) {
@@ -66,10 +60,10 @@ void AsyncCamera::Run() {
       busy_ = true;
     }
     // Capture and classify without the lock: Poll() must never wait for a frame.
-    const int64_t t0 = NowNs();
+    const int64_t t0 = common::MonotonicNowNs();
     source_->Skip(flush_frames_);
     const bool ok = source_->Read(frame);
-    const int64_t t1 = NowNs();
+    const int64_t t1 = common::MonotonicNowNs();
     Classification result;
     bool classified = false;
     if (ok) {
@@ -80,7 +74,7 @@ void AsyncCamera::Run() {
         classified = false;  // wrong pixel format: answered as a failed capture
       }
     }
-    const int64_t t2 = NowNs();
+    const int64_t t2 = common::MonotonicNowNs();
     std::lock_guard<std::mutex> lock(mutex_);
     busy_ = false;
     timings_.last_capture_ns = t1 - t0;

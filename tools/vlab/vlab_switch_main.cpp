@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "common/clock.h"
 #include "tools/vlab/link_model.h"
 
 namespace swarm::vlab {
@@ -39,11 +40,6 @@ namespace {
 
 volatile sig_atomic_t g_stop = 0;
 void OnSignal(int) { g_stop = 1; }
-
-int64_t NowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 int OpenTap(const std::string& name) {
   const int fd = open("/dev/net/tun", O_RDWR | O_NONBLOCK | O_CLOEXEC);
@@ -127,24 +123,24 @@ class Switch {
   void Run() {
     std::printf("ready\n");
     std::fflush(stdout);
-    const int64_t end_ns = NowNs() + static_cast<int64_t>(max_runtime_s_ * 1e9);
+    const int64_t end_ns = common::MonotonicNowNs() + static_cast<int64_t>(max_runtime_s_ * 1e9);
     std::vector<pollfd> fds;
     for (const Port& p : ports_) fds.push_back({p.fd, POLLIN, 0});
     fds.push_back({control_fd_, POLLIN, 0});
     std::vector<uint8_t> buf(65536);
     while (!g_stop) {
-      int64_t now = NowNs();
+      int64_t now = common::MonotonicNowNs();
       if (now >= end_ns) {
         std::fprintf(stderr, "vlab_switch: --max-runtime-s %.0f reached, exiting\n", max_runtime_s_);
         break;
       }
       Deliver(now);
-      now = NowNs();
+      now = common::MonotonicNowNs();
       int64_t wait_ns = 100'000'000;
       if (!queue_.empty()) wait_ns = std::clamp<int64_t>(queue_.top().due_ns - now, 0, wait_ns);
       const timespec timeout{static_cast<time_t>(wait_ns / 1'000'000'000), static_cast<long>(wait_ns % 1'000'000'000)};
       if (ppoll(fds.data(), fds.size(), &timeout, nullptr) < 0 && errno != EINTR) throw std::runtime_error("poll failed");
-      now = NowNs();
+      now = common::MonotonicNowNs();
       for (size_t i = 0; i < ports_.size(); ++i) {
         if (!(fds[i].revents & POLLIN)) continue;
         for (int burst = 0; burst < 64; ++burst) {
