@@ -22,7 +22,7 @@ if(SWARM_BUILD_TESTS)
     server:fastdds peers:cyclonedds peers:mixed
     loss5:mixed loss20:fastdds loss20:cyclonedds
     kill:fastdds kill:cyclonedds linkdown:fastdds partition:mixed
-    gskill:cyclonedds idlekill:fastdds idlekill:cyclonedds coloc:fastdds remote:mixed)
+    gskill:cyclonedds dupid:mixed idlekill:fastdds idlekill:cyclonedds coloc:fastdds remote:mixed)
   foreach(case IN LISTS SWARM_VLAB_CASES)
     string(REPLACE ":" ";" parts ${case})
     list(GET parts 0 scenario)
