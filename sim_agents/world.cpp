@@ -122,8 +122,20 @@ void World::EnsureGrid() {
   }
 }
 
-World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_real, std::array<uint16_t, 8>& ir) {
+World::Gaps World::CastIr(size_t i, const IrTargets& targets, std::array<uint16_t, 8>& ir) {
   ir.fill(0);
+  IrCandidates c;
+  const Gaps gaps = FindIrCandidates(i, targets, c);
+  if (c.nw == 0 && c.nd == 0) return gaps;  // nothing in range
+  if (thesis_ir_) {
+    CastThesisCones(i, c, ir);
+  } else {
+    CastRays(i, c, ir);
+  }
+  return gaps;
+}
+
+World::Gaps World::FindIrCandidates(size_t i, const IrTargets& targets, IrCandidates& out) {
   const Vec2 p = pos_[i];
   const double reach2 = ir_reach_m_ * ir_reach_m_;
   const double horizon_wall = gap_horizon_m_ + radius_m_;
@@ -132,20 +144,15 @@ World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_
   double disc_min2 = horizon_disc * horizon_disc;  // nearest disc centre (squared), capped
   bool walls_capped = false;
   bool discs_capped = false;
-  // Candidates: walls and discs the IR of this robot can reach.
-  uint32_t walls[32];
-  uint32_t discs[32];
-  int nw = 0;
-  int nd = 0;
-  const Segment* wall_data = arena_.walls().data();
-  if (with_walls) {
+  if (targets.walls) {
+    const Segment* wall_data = arena_.walls().data();
     const int c = grid_.Cell(p);
     for (const uint32_t* w = grid_.WallsBegin(c); w != grid_.WallsEnd(c); ++w) {
       const double d2 = DistanceToSegment2(wall_data[*w], p);
       wall_min2 = std::min(wall_min2, d2);
       if (d2 > reach2) continue;
-      if (nw < 32) {
-        walls[nw++] = *w;
+      if (out.nw < IrCandidates::kMax) {
+        out.walls[out.nw++] = *w;
       } else {
         walls_capped = true;
       }
@@ -153,14 +160,14 @@ World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_
   }
   const double disc_reach = ir_reach_m_ + radius_m_;
   const double disc_reach2 = disc_reach * disc_reach;
-  if (with_discs) {
+  if (targets.discs) {
     grid_.ForEachRobotNear(p, [&](size_t j) {
-      if (j == i || (!with_real && !virtual_[j]) || (any_ghost_ && Ghosts(i, j))) return true;
+      if (j == i || (!targets.real_discs && !virtual_[j]) || (any_ghost_ && Ghosts(i, j))) return true;
       const double d2 = Norm2(pos_[j] - p);
       disc_min2 = std::min(disc_min2, d2);
       if (d2 > disc_reach2) return true;
-      if (nd < 32) {
-        discs[nd++] = static_cast<uint32_t>(j);
+      if (out.nd < IrCandidates::kMax) {
+        out.discs[out.nd++] = static_cast<uint32_t>(j);
       } else {
         discs_capped = true;
       }
@@ -168,15 +175,14 @@ World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_
     });
   }
   // Everything within the horizon was seen, so the gaps are exact up to it.
-  const Gaps gaps{walls_capped ? 0.0 : std::sqrt(wall_min2) - radius_m_,
-                  discs_capped ? 0.0 : std::sqrt(disc_min2) - 2.0 * radius_m_};
-  if (nw == 0 && nd == 0) return gaps;  // nothing in range
-  if (thesis_ir_) {
-    CastThesisCones(i, walls, nw, discs, nd, ir);
-    return gaps;
-  }
+  return Gaps{walls_capped ? 0.0 : std::sqrt(wall_min2) - radius_m_,
+              discs_capped ? 0.0 : std::sqrt(disc_min2) - 2.0 * radius_m_};
+}
+
+void World::CastRays(size_t i, const IrCandidates& cand, std::array<uint16_t, 8>& ir) {
   // The 8 rays side by side, candidates outer: the inner loops are
   // branch-free and run as vector code.
+  const Vec2 p = pos_[i];
   const double c = cos_[i];
   const double s = sin_[i];
   const double ring = spec_.ir.ring_radius_m;
@@ -189,12 +195,13 @@ World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_
     oy[k] = p.y + ring * dy[k];
     best[k] = kNoHit;
   }
-  for (int w = 0; w < nw; ++w) {
-    const Segment seg = wall_data[walls[w]];
+  const Segment* wall_data = arena_.walls().data();
+  for (int w = 0; w < cand.nw; ++w) {
+    const Segment seg = wall_data[cand.walls[w]];
     for (size_t k = 0; k < 8; ++k) best[k] = std::min(best[k], RaySegment({ox[k], oy[k]}, {dx[k], dy[k]}, seg));
   }
-  for (int j = 0; j < nd; ++j) {
-    const Vec2 q = pos_[discs[j]];
+  for (int j = 0; j < cand.nd; ++j) {
+    const Vec2 q = pos_[cand.discs[j]];
     for (size_t k = 0; k < 8; ++k) {
       best[k] = std::min(best[k], RayCircle({ox[k], oy[k]}, {dx[k], dy[k]}, q, radius_m_));
     }
@@ -209,11 +216,9 @@ World::Gaps World::CastIr(size_t i, bool with_walls, bool with_discs, bool with_
   }
   Rng& rng = robots_[i].sensor_rng;
   for (int h = 0; h < nh; ++h) ir[hits[h]] = ir_.SampleInRange(best[hits[h]], rng);
-  return gaps;
 }
 
-void World::CastThesisCones(size_t i, const uint32_t* walls, int nw, const uint32_t* discs, int nd,
-                            std::array<uint16_t, 8>& ir) {
+void World::CastThesisCones(size_t i, const IrCandidates& cand, std::array<uint16_t, 8>& ir) {
   const Vec2 p = pos_[i];
   const double c = cos_[i];
   const double s = sin_[i];
@@ -230,8 +235,10 @@ void World::CastThesisCones(size_t i, const uint32_t* walls, int nw, const uint3
       const Vec2 rb = cone_dir_body_[k * rays + j];
       const Vec2 d{c * rb.x - s * rb.y, s * rb.x + c * rb.y};
       double nearest = kNoHit;
-      for (int w = 0; w < nw; ++w) nearest = std::min(nearest, RaySegment(origin, d, wall_data[walls[w]]));
-      for (int q = 0; q < nd; ++q) nearest = std::min(nearest, RayCircle(origin, d, pos_[discs[q]], radius_m_));
+      for (int w = 0; w < cand.nw; ++w) nearest = std::min(nearest, RaySegment(origin, d, wall_data[cand.walls[w]]));
+      for (int q = 0; q < cand.nd; ++q) {
+        nearest = std::min(nearest, RayCircle(origin, d, pos_[cand.discs[q]], radius_m_));
+      }
       best[j] = nearest;
       any = any || nearest < thesis_ir_->max_range_m();
     }
@@ -246,7 +253,7 @@ void World::Sense(size_t i, controller::SensorFrame& frame) {
   const bool walls = wall_gap_m_[i] <= ir_gap_m_;
   const bool discs = disc_gap_m_[i] <= ir_gap_m_;
   if (walls || discs) {
-    const Gaps g = CastIr(i, walls, discs, true, frame.ir);
+    const Gaps g = CastIr(i, {.walls = walls, .discs = discs, .real_discs = true}, frame.ir);
     if (walls) wall_gap_m_[i] = g.wall_m;
     if (discs) disc_gap_m_[i] = g.disc_m;
   } else {
@@ -266,7 +273,7 @@ void World::Sense(size_t i, controller::SensorFrame& frame) {
 std::array<uint16_t, 8> World::VirtualIr(size_t i) {
   EnsureGrid();
   std::array<uint16_t, 8> ir{};
-  if (active_[i]) CastIr(i, false, true, false, ir);
+  if (active_[i]) CastIr(i, {.walls = false, .discs = true, .real_discs = false}, ir);
   return ir;
 }
 

@@ -128,13 +128,30 @@ class World {
     double wall_m;
     double disc_m;
   };
-  // IR of robot i against walls (if with_walls) and the discs of other
-  // robots (if with_discs; only simulated ones if !with_real). Returns the
-  // gaps found on the way, exact up to gap_horizon_m_ for the kinds scanned.
-  Gaps CastIr(size_t i, bool with_walls, bool with_discs, bool with_real, std::array<uint16_t, 8>& ir);
-  // The `thesis` profile's cones for CastIr's candidates.
-  void CastThesisCones(size_t i, const uint32_t* walls, int nw, const uint32_t* discs, int nd,
-                       std::array<uint16_t, 8>& ir);
+  // What an IR scan (CastIr) looks at.
+  struct IrTargets {
+    bool walls = true;        // the arena's walls and obstacles
+    bool discs = true;        // other robots' bodies
+    bool real_discs = true;   // with discs: real robots' too (false: only simulated ones)
+  };
+  // What may be within IR reach of one robot: indices into the arena's walls
+  // and into the robots, at most kMax of each (more: the gaps are not exact).
+  struct IrCandidates {
+    static constexpr int kMax = 32;
+    uint32_t walls[kMax];
+    uint32_t discs[kMax];
+    int nw = 0;
+    int nd = 0;
+  };
+  // IR of robot i against `targets`. Returns the gaps found on the way,
+  // exact up to gap_horizon_m_ for the kinds scanned.
+  Gaps CastIr(size_t i, const IrTargets& targets, std::array<uint16_t, 8>& ir);
+  // Fills `out` with robot i's candidates; returns the gaps.
+  Gaps FindIrCandidates(size_t i, const IrTargets& targets, IrCandidates& out);
+  // The `ideal`/`epuck` profiles: the 8 rays against the candidates.
+  void CastRays(size_t i, const IrCandidates& c, std::array<uint16_t, 8>& ir);
+  // The `thesis` profile's cones for the candidates.
+  void CastThesisCones(size_t i, const IrCandidates& c, std::array<uint16_t, 8>& ir);
   CameraShot TakeShot(size_t i);
   // Moves robot i to `target` if that overlaps nothing (or reduces an
   // existing overlap); returns whether it moved.
