@@ -20,6 +20,8 @@ if(NOT EXISTS ${chartjs_file})
   set(chartjs_file ${CMAKE_CURRENT_SOURCE_DIR}/chart_missing.js)
 endif()
 set(web_dir ${PROJECT_SOURCE_DIR}/ground_station/web)
+# The page's ES modules (app.js imports them), served as /js/NAME.js.
+set(web_modules state format loader updates arena_panel coverage_chart robots_table fsm_panel events_panel)
 set(web_assets
   "/index.html|text/html|${web_dir}/index.html"
   "/app.js|text/javascript|${web_dir}/app.js"
@@ -27,6 +29,10 @@ set(web_assets
   "/vendor/chart.min.js|text/javascript|${chartjs_file}"
 )
 set(web_asset_files ${web_dir}/index.html ${web_dir}/app.js ${web_dir}/style.css ${chartjs_file})
+foreach(module IN LISTS web_modules)
+  list(APPEND web_assets "/js/${module}.js|text/javascript|${web_dir}/js/${module}.js")
+  list(APPEND web_asset_files ${web_dir}/js/${module}.js)
+endforeach()
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp "-DASSETS=${web_assets}"

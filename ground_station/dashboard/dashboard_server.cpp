@@ -66,7 +66,11 @@ struct DashboardServer::Impl {
   std::atomic<int> stream_clients{0};
 
   void PollLoop();
+  // The server's settings and handlers, then the routes: /api/... and the assets.
   void Routes();
+  void ConfigureServer();
+  void ApiRoutes();
+  void AssetRoutes();
   // Runs `render` on the model under the follower's lock.
   void Render(httplib::Response& res, const std::function<std::string(const TrialModel&)>& render);
   void Stream(const httplib::Request& req, httplib::Response& res);
@@ -149,6 +153,12 @@ void DashboardServer::Impl::Stream(const httplib::Request&, httplib::Response& r
 }
 
 void DashboardServer::Impl::Routes() {
+  ConfigureServer();
+  ApiRoutes();
+  AssetRoutes();
+}
+
+void DashboardServer::Impl::ConfigureServer() {
   // Keep-alive connections each hold a worker: leave room for several tabs
   // and their event streams.
   http.new_task_queue = [] { return new httplib::ThreadPool(32); };
@@ -184,7 +194,9 @@ void DashboardServer::Impl::Routes() {
     spdlog::error("dashboard: {}", what);
     SendError(res, 500, what);
   });
+}
 
+void DashboardServer::Impl::ApiRoutes() {
   http.Get("/api/trial", [this](const httplib::Request& req, httplib::Response& res) {
     QueryReader q(req.params, {});
     if (!q.ok()) return SendError(res, 400, q.error());
@@ -263,6 +275,9 @@ void DashboardServer::Impl::Routes() {
   http.Get("/api/.*", [](const httplib::Request& req, httplib::Response& res) {
     SendError(res, 404, "no endpoint " + req.path);
   });
+}
+
+void DashboardServer::Impl::AssetRoutes() {
   // Everything else is one of the embedded assets, by exact path, or 404:
   // nothing on the file system is reachable, whatever the path says.
   http.Get(".*", [](const httplib::Request& req, httplib::Response& res) {
