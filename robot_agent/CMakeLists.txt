@@ -9,6 +9,7 @@ add_library(swarm_controller STATIC
   controller/event_text.cpp
   controller/odometry.cpp
   controller/params.cpp
+  controller/params_table.cpp
   controller/random_walk.cpp
   controller/repel.cpp
 )

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "common/json_writer.h"
+#include "robot_agent/controller/params_table.h"
 
 namespace swarm::spec {
 
@@ -28,12 +29,13 @@ bool Parse(const std::string& name, const char* const (&names)[N], E* out) {
 }
 
 // Order = the IDL enumerators' order.
-const char* const kRepel[] = {"TURN_BACK", "HEADING", "RANDOM_RANGE", "BRAITENBERG", "SENSOR_TABLE"};
-const char* const kOdom[] = {"TIME", "ENCODER"};
-const char* const kOffset[] = {"TEXT", "APPENDIX"};
-const char* const kDebounce[] = {"TEXT", "CONSECUTIVE", "APPENDIX"};
-const char* const kBannedTurn[] = {"REFLECT", "TANGENT", "APPENDIX"};
-const char* const kEscape[] = {"OFF", "RETREAT"};
+// The ControllerParams enums' names are the params table's (params_table.h).
+constexpr auto& kRepel = controller::kRepelMethodNames;
+constexpr auto& kOdom = controller::kOdometryModeNames;
+constexpr auto& kOffset = controller::kCollisionOffsetNames;
+constexpr auto& kDebounce = controller::kDebounceModeNames;
+constexpr auto& kBannedTurn = controller::kBannedTurnNames;
+constexpr auto& kEscape = controller::kDeadEndEscapeNames;
 const char* const kFsm[] = {"CHOOSE_ANGLE", "TURNING",     "CHOOSE_STEP", "MOVING",     "DEBOUNCE",
                             "FACE_OBSTACLE", "CAMERA_WAIT", "REPEL_TURN",  "REPEL_MOVE", "STOPPED"};
 const char* const kEvent[] = {"OBSTACLE_CONFIRMED", "CAMERA_RESULT",  "POINT_STORED", "POINT_DUPLICATE",
@@ -83,54 +85,33 @@ std::string JsonNumber(double v) {
   return buf;
 }
 
+// A field's value as the log has always written it: numbers with round-trip
+// precision, integers in decimal, enumerators by name, booleans as words.
+std::string FieldValue(const controller::ParamField& f, const wire::ControllerParams& p) {
+  const double v = f.get(p);
+  switch (f.kind) {
+    case controller::ParamKind::kReal: return Num(v);
+    case controller::ParamKind::kInteger: return std::to_string(static_cast<uint64_t>(v));
+    case controller::ParamKind::kBool: return v != 0.0 ? "true" : "false";
+    case controller::ParamKind::kEnum: break;
+  }
+  const auto i = static_cast<int64_t>(v);
+  return i >= 0 && static_cast<size_t>(i) < f.enumerators.size() ? f.enumerators[i] : "INVALID";
+}
+
 std::vector<std::pair<std::string, std::string>> ControllerParamsFields(const wire::ControllerParams& p) {
-  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-  return {
-      {"rho", Num(p.rho)},
-      {"dead_band_rad", Num(p.dead_band_rad)},
-      {"step_lambda_m", Num(p.step_lambda_m)},
-      {"step_min_m", Num(p.step_min_m)},
-      {"step_max_m", Num(p.step_max_m)},
-      {"turn_rate_rad_s", Num(p.turn_rate_rad_s)},
-      {"speed_m_s", Num(p.speed_m_s)},
-      {"ir_threshold", std::to_string(p.ir_threshold)},
-      {"debounce_ticks", std::to_string(p.debounce_ticks)},
-      {"camera_timeout_ticks", std::to_string(p.camera_timeout_ticks)},
-      {"detect_range_m", Num(p.detect_range_m)},
-      {"robot_radius_m", Num(p.robot_radius_m)},
-      {"impact_range_m", Num(p.impact_range_m)},
-      {"memory_time_s", Num(p.memory_time_s)},
-      {"repel_method", RepelMethodName(p.repel_method)},
-      {"turn_back_jitter_rad", Num(p.turn_back_jitter_rad)},
-      {"random_range_width_rad", Num(p.random_range_width_rad)},
-      {"braitenberg_gain", Num(p.braitenberg_gain)},
-      {"banned_repel_boundary", b(p.banned_repel_boundary)},
-      {"collision_offset", CollisionOffsetName(p.collision_offset)},
-      {"odometry", OdometryModeName(p.odometry)},
-      {"wheel_radius_m", Num(p.wheel_radius_m)},
-      {"axle_m", Num(p.axle_m)},
-      {"steps_per_rev", std::to_string(p.steps_per_rev)},
-      {"debounce_mode", DebounceModeName(p.debounce_mode)},
-      {"camera_none_robot", b(p.camera_none_robot)},
-      {"banned_turn", BannedTurnName(p.banned_turn)},
-      {"boundary_distance_m", Num(p.boundary_distance_m)},
-      {"repel_distance_m", Num(p.repel_distance_m)},
-      {"dead_end_escape", DeadEndEscapeName(p.dead_end_escape)},
-      {"escape_repels", std::to_string(p.escape_repels)},
-      {"escape_window_s", Num(p.escape_window_s)},
-      {"escape_radius_m", Num(p.escape_radius_m)},
-      {"escape_step_m", Num(p.escape_step_m)},
-  };
+  std::vector<std::pair<std::string, std::string>> fields;
+  for (const controller::ParamField& f : controller::ControllerParamFields()) fields.emplace_back(f.name, FieldValue(f, p));
+  return fields;
 }
 
 std::string ControllerParamsJson(const wire::ControllerParams& params) {
   json::JsonWriter w;
   w.BeginObject();
-  for (const auto& [name, value] : ControllerParamsFields(params)) {
-    w.Key(name);
-    const bool quoted = name == "repel_method" || name == "collision_offset" || name == "odometry" ||
-                        name == "debounce_mode" || name == "banned_turn" || name == "dead_end_escape";
-    if (quoted) {
+  for (const controller::ParamField& f : controller::ControllerParamFields()) {
+    w.Key(f.name);
+    const std::string value = FieldValue(f, params);
+    if (f.kind == controller::ParamKind::kEnum) {
       w.String(value);
     } else {
       w.Raw(value);
