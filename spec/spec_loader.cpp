@@ -14,6 +14,7 @@
 #include "spec/sim_spec_builder.h"
 #include "spec/yaml_map.h"
 #include "robot_agent/agent/calibration_file.h"
+#include "robot_agent/controller/params_table.h"
 #include "sim_agents/arena.h"
 #include "sim_agents/sim_spec.h"
 
@@ -149,65 +150,57 @@ void ParseArena(YamlMap m, Arena* arena) {
   }
 }
 
+Dimension DimensionOf(controller::ParamUnit unit) {
+  using U = controller::ParamUnit;
+  switch (unit) {
+    case U::kRadian: return Dimension::kAngle;
+    case U::kRadianPerSecond: return Dimension::kAngularRate;
+    case U::kMetrePerSecond: return Dimension::kSpeed;
+    case U::kSecond: return Dimension::kTime;
+    case U::kMetre:
+    case U::kNone: break;
+  }
+  return Dimension::kLength;
+}
+
+// One controller field as the table (controller/params_table.h) describes it.
+void ParseControllerField(YamlMap& m, const controller::ParamField& f, wire::ControllerParams* c) {
+  using K = controller::ParamKind;
+  switch (f.kind) {
+    case K::kReal: {
+      const std::optional<double> v = f.unit == controller::ParamUnit::kNone
+                                          ? m.Number(f.spec_key, f.spec_min, f.spec_max)
+                                          : m.Quantity(f.spec_key, DimensionOf(f.unit), f.spec_min, f.spec_max);
+      if (v) f.set(*c, *v);
+      return;
+    }
+    case K::kInteger:
+      if (auto v = m.Integer(f.spec_key, static_cast<int64_t>(f.spec_min), static_cast<int64_t>(f.spec_max))) {
+        f.set(*c, static_cast<double>(*v));
+      }
+      return;
+    case K::kBool:
+      if (auto v = m.Bool(f.spec_key)) f.set(*c, *v ? 1.0 : 0.0);
+      return;
+    case K::kEnum: {
+      // A spec spells an enumerator in lower case ("turn_back").
+      std::vector<std::string> choices;
+      for (const char* name : f.enumerators) {
+        std::string lower(name);
+        for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        choices.push_back(lower);
+      }
+      if (auto v = m.Choice(f.spec_key, choices)) {
+        const auto at = std::find(choices.begin(), choices.end(), *v);
+        f.set(*c, static_cast<double>(at - choices.begin()));
+      }
+      return;
+    }
+  }
+}
+
 void ParseController(YamlMap m, wire::ControllerParams* c) {
-  using D = Dimension;
-  auto set = [](std::optional<double> v, double* out) {
-    if (v) *out = *v;
-  };
-  set(m.Number("rho", 0.0, 0.999999), &c->rho);
-  set(m.Quantity("dead_band", D::kAngle, 0.0, kPi), &c->dead_band_rad);
-  set(m.Quantity("step_lambda", D::kLength, 1e-3, 10.0), &c->step_lambda_m);
-  set(m.Quantity("step_min", D::kLength, 0.0, 10.0), &c->step_min_m);
-  set(m.Quantity("step_max", D::kLength, 1e-3, 10.0), &c->step_max_m);
-  set(m.Quantity("turn_rate", D::kAngularRate, 1e-3, 8.0 * kPi), &c->turn_rate_rad_s);
-  set(m.Quantity("speed", D::kSpeed, 1e-3, 1.0), &c->speed_m_s);
-  if (auto v = m.Integer("ir_threshold", 1, 4095)) c->ir_threshold = static_cast<uint16_t>(*v);
-  if (auto v = m.Integer("debounce_ticks", 1, 1000)) c->debounce_ticks = static_cast<uint16_t>(*v);
-  if (auto v = m.Integer("camera_timeout_ticks", 1, 60000)) c->camera_timeout_ticks = static_cast<uint16_t>(*v);
-  set(m.Quantity("detect_range", D::kLength, 0.0, 0.5), &c->detect_range_m);
-  set(m.Quantity("robot_radius", D::kLength, 1e-3, 0.5), &c->robot_radius_m);
-  set(m.Quantity("impact_range", D::kLength, 0.0, 5.0), &c->impact_range_m);
-  set(m.Quantity("memory_time", D::kTime, 0.0, 1e5), &c->memory_time_s);
-  if (auto v = m.Choice("repel", {"turn_back", "heading", "random_range", "braitenberg", "sensor_table"})) {
-    if (*v == "turn_back") c->repel_method = wire::RepelMethod::kTurnBack;
-    if (*v == "heading") c->repel_method = wire::RepelMethod::kHeading;
-    if (*v == "random_range") c->repel_method = wire::RepelMethod::kRandomRange;
-    if (*v == "braitenberg") c->repel_method = wire::RepelMethod::kBraitenberg;
-    if (*v == "sensor_table") c->repel_method = wire::RepelMethod::kSensorTable;
-  }
-  set(m.Quantity("turn_back_jitter", D::kAngle, 0.0, kPi), &c->turn_back_jitter_rad);
-  set(m.Quantity("random_range_width", D::kAngle, 0.0, 2.0 * kPi), &c->random_range_width_rad);
-  set(m.Number("braitenberg_gain", 0.0, 1.0), &c->braitenberg_gain);
-  if (auto v = m.Bool("banned_repel_boundary")) c->banned_repel_boundary = *v;
-  if (auto v = m.Choice("collision_offset", {"text", "appendix"})) {
-    c->collision_offset = *v == "text" ? wire::CollisionOffset::kText : wire::CollisionOffset::kAppendix;
-  }
-  if (auto v = m.Choice("odometry", {"time", "encoder"})) {
-    c->odometry = *v == "time" ? wire::OdometryMode::kTime : wire::OdometryMode::kEncoder;
-  }
-  set(m.Quantity("wheel_radius", D::kLength, 1e-3, 0.5), &c->wheel_radius_m);
-  set(m.Quantity("axle", D::kLength, 1e-3, 1.0), &c->axle_m);
-  if (auto v = m.Integer("steps_per_rev", 1, 1000000)) c->steps_per_rev = static_cast<uint32_t>(*v);
-  if (auto v = m.Choice("debounce", {"text", "consecutive", "appendix"})) {
-    c->debounce_mode = *v == "text"          ? wire::DebounceMode::kText
-                       : *v == "consecutive" ? wire::DebounceMode::kConsecutive
-                                             : wire::DebounceMode::kAppendix;
-  }
-  if (auto v = m.Bool("camera_none_robot")) c->camera_none_robot = *v;
-  if (auto v = m.Choice("banned_turn", {"reflect", "tangent", "appendix"})) {
-    c->banned_turn = *v == "reflect"   ? wire::BannedTurn::kReflect
-                     : *v == "tangent" ? wire::BannedTurn::kTangent
-                                       : wire::BannedTurn::kAppendix;
-  }
-  set(m.Quantity("boundary_distance", D::kLength, 0.0, 5.0), &c->boundary_distance_m);
-  set(m.Quantity("repel_distance", D::kLength, 0.0, 5.0), &c->repel_distance_m);
-  if (auto v = m.Choice("dead_end_escape", {"off", "retreat"})) {
-    c->dead_end_escape = *v == "off" ? wire::DeadEndEscape::kOff : wire::DeadEndEscape::kRetreat;
-  }
-  if (auto v = m.Integer("escape_repels", 2, 100)) c->escape_repels = static_cast<uint16_t>(*v);
-  set(m.Quantity("escape_window", D::kTime, 0.01, 1e4), &c->escape_window_s);
-  set(m.Quantity("escape_radius", D::kLength, 0.0, 5.0), &c->escape_radius_m);
-  set(m.Quantity("escape_step", D::kLength, 1e-3, 10.0), &c->escape_step_m);
+  for (const controller::ParamField& field : controller::ControllerParamFields()) ParseControllerField(m, field, c);
   if (c->step_min_m > c->step_max_m) {
     m.Fail(m.Has("step_min_mm") ? "step_min_mm" : m.Has("step_min_cm") ? "step_min_cm" : "step_min_m",
            "step_min (" + FormatNumber(c->step_min_m) + " m) exceeds step_max (" + FormatNumber(c->step_max_m) + " m)");
