@@ -24,7 +24,7 @@ controller:
 stop:
   duration_s: 240        # ~70 straight runs and ~50 usable turns per robot
 sim:
-  speed: 20
+  time_factor: 20
   seed: 1
   errors: default
   robot_errors_seed: 2017  # simulated robots keep their drive errors from trial to trial, like real ones

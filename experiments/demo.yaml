@@ -36,7 +36,7 @@ stop:
   coverage: 0.95
   duration_s: 900
 sim:
-  speed: 20
+  time_factor: 20
   seed: 1
   errors: default
   lux: 310

@@ -10,7 +10,7 @@ mocap: {source: sim, rate_hz: 20}
 stop:
   duration_s: 300
 sim:
-  speed: max
+  time_factor: max
   seed: 45
   errors: default
 sweep:

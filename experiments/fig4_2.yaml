@@ -11,7 +11,7 @@ mocap: {source: sim, rate_hz: 20}
 stop:
   duration_s: 300
 sim:
-  speed: max
+  time_factor: max
   seed: 46
   errors: default
 sweep:

@@ -11,6 +11,6 @@ robots:
   - {id: b, mode: real, start: {x_m: 0.8, y_m: 0.4, yaw_deg: 180}}
   - {id: c, mode: real, start: {x_m: 0.5, y_m: 0.2, yaw_deg: 90}}
 stop: {duration_s: 120}
-sim: {speed: 1, seed: 7}
+sim: {time_factor: 1, seed: 7}
 on_robot_lost: replace   # the default; continue | abort
 discovery_timeout_s: 20

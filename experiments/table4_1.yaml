@@ -23,7 +23,7 @@ stop:
   coverage: 0.95
   duration_s: 1800       # censoring cap
 sim:
-  speed: max
+  time_factor: max
   seed: 41
   errors: default
   lux: 310

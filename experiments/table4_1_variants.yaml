@@ -27,7 +27,7 @@ stop:
   coverage: 0.95
   duration_s: 1800
 sim:
-  speed: max
+  time_factor: max
   seed: 41
   errors: default
   lux: 310

@@ -13,7 +13,7 @@ controller:
 stop:
   duration_s: 480
 sim:
-  speed: max
+  time_factor: max
   seed: 42
   errors: default
 sweep:

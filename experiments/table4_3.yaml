@@ -18,7 +18,7 @@ controller:
 stop:
   duration_s: 480
 sim:
-  speed: max
+  time_factor: max
   seed: 43
   errors: default
 sweep:

@@ -25,7 +25,7 @@ controller:
 stop:
   duration_s: 120
 sim:
-  speed: max
+  time_factor: max
   seed: 44
   errors: default
 sweep:

@@ -11,7 +11,7 @@ add_library(swarm_spec STATIC
   trial_info.cpp
 )
 target_compile_options(swarm_spec PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_spec PUBLIC yaml-cpp swarm_sim swarm_json swarm_analysis robot_agent_core)
+target_link_libraries(swarm_spec PUBLIC yaml-cpp swarm_common swarm_sim swarm_json swarm_analysis robot_agent_core)
 
 swarm_add_test(spec_test
   SOURCES spec_loader_test.cpp controller_params_io_test.cpp

@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include "common/angles.h"
@@ -265,14 +268,31 @@ void ParseStop(YamlMap m, StopCondition* stop) {
   m.RejectUnknown();
 }
 
+// sim.speed, the old name of sim.time_factor, is still read, with a warning
+// naming the file and line the first time a file (a sweep loads its spec once
+// a trial) uses it in this process.
+const char* TimeFactorKey(YamlMap& m) {
+  if (!m.Has("speed")) return "time_factor";
+  if (m.Has("time_factor")) m.Fail("speed", "sim.speed is the old name of sim.time_factor: give only time_factor");
+  static std::mutex mutex;
+  static std::set<std::string> warned_files;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (warned_files.insert(m.file()).second) {
+    spdlog::warn("{}:{}: sim.speed is deprecated, call it sim.time_factor (same values)", m.file(),
+                 std::max(0, m.node()["speed"].Mark().line) + 1);
+  }
+  return "speed";
+}
+
 void ParseSim(YamlMap m, SimSettings* sim) {
-  if (m.Has("speed")) {
-    const YAML::Node v = m.node()["speed"];
+  const char* time_factor = TimeFactorKey(m);
+  if (m.Has(time_factor)) {
+    const YAML::Node v = m.node()[time_factor];
     if (v.IsScalar() && v.Scalar() == "max") {
-      m.Take("speed");
+      m.Take(time_factor);
       sim->speed = 0.0;  // as fast as possible
     } else {
-      sim->speed = *m.Number("speed", 0.01, 10000.0);
+      sim->speed = *m.Number(time_factor, 0.01, 10000.0);
     }
   }
   if (auto v = m.Integer("seed", 0, INT64_MAX)) sim->seed = static_cast<uint64_t>(*v);
@@ -286,7 +306,7 @@ void ParseSim(YamlMap m, SimSettings* sim) {
   if (auto v = m.Choice("remote_bodies", {"lockstep", "realtime"})) {
     sim->remote_bodies = *v;
     if (*v == "realtime" && sim->speed != 1.0) {
-      m.Fail("remote_bodies", "realtime runs the world in real time: needs sim.speed 1 (is " +
+      m.Fail("remote_bodies", "realtime runs the world in real time: needs sim.time_factor 1 (is " +
                                   (sim->speed > 0 ? std::to_string(sim->speed) : std::string("max")) + ")");
     }
   }

@@ -5,9 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 namespace swarm::spec {
 namespace {
@@ -240,9 +244,9 @@ TEST(SpecLoader, MissingFile) {
   }
 }
 
-TEST(SpecLoader, SimSpeedMaxAndDds) {
+TEST(SpecLoader, SimTimeFactorMaxAndDds) {
   const TrialSpec spec = ParseTrialSpec(std::string(kBase) +
-                                        "sim: {speed: max, seed: 7, errors: none, lux: 147}\n"
+                                        "sim: {time_factor: max, seed: 7, errors: none, lux: 147}\n"
                                         "dds: {vendor: cyclonedds, domain: 42}\n");
   EXPECT_EQ(spec.sim.speed, 0.0);
   EXPECT_EQ(spec.sim.seed, 7u);
@@ -370,6 +374,37 @@ TEST(SpecLoader, OnRobotLostDefaultsToReplaceAndIsChecked) {
   EXPECT_EQ(e.line(), 16);
   EXPECT_EQ(e.key(), "on_robot_lost");
   EXPECT_NE(e.message().find("replace | continue | abort"), std::string::npos) << e.what();
+}
+
+// The spdlog lines logged while `f` runs.
+template <typename F>
+std::string LoggedBy(F f) {
+  std::ostringstream lines;
+  const std::shared_ptr<spdlog::logger> before = spdlog::default_logger();
+  spdlog::set_default_logger(
+      std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(lines)));
+  f();
+  spdlog::set_default_logger(before);
+  return lines.str();
+}
+
+TEST(SpecLoader, SimSpeedIsTheOldNameOfTimeFactorAndWarnsOncePerFile) {
+  EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {time_factor: 20}\n").sim.speed, 20.0);
+  std::string logged = LoggedBy([] {
+    EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {time_factor: 7}\n", "new_key.yaml").sim.speed, 7.0);
+  });
+  EXPECT_EQ(logged, "");
+  const std::string old_key = std::string(kBase) + "sim:\n  seed: 3\n  speed: 20\n";
+  logged = LoggedBy([&] { EXPECT_EQ(ParseTrialSpec(old_key, "old_key.yaml").sim.speed, 20.0); });
+  EXPECT_NE(logged.find("old_key.yaml:18: sim.speed is deprecated, call it sim.time_factor"), std::string::npos)
+      << logged;
+  logged = LoggedBy([&] { EXPECT_EQ(ParseTrialSpec(old_key, "old_key.yaml").sim.speed, 20.0); });
+  EXPECT_EQ(logged, "");  // once per file
+  EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {speed: max}\n", "old_max.yaml").sim.speed, 0.0);
+  const SpecError both = ErrorOf(std::string(kBase) + "sim: {speed: 2, time_factor: 2}\n");
+  EXPECT_EQ(both.key(), "sim.speed");
+  EXPECT_NE(both.message().find("old name of sim.time_factor"), std::string::npos) << both.message();
+  EXPECT_EQ(ErrorOf(std::string(kBase) + "sim: {time_factor: 0}\n").key(), "sim.time_factor");
 }
 
 TEST(SpecLoader, DemoSpecLoads) {

@@ -93,7 +93,7 @@ struct StopCondition {
 // Simulated-world settings; the simulator's own SimSpec is built from these
 // by BuildSimSpec (sim_spec_builder.h).
 struct SimSettings {
-  double speed = 1.0;            // speed factor vs real time; 0 = as fast as possible
+  double speed = 1.0;            // sim.time_factor: trial time per real time; 0 = as fast as possible
   uint64_t seed = 1;             // world and trial seed
   std::string error_model = "default";  // "none" | "default" (thesis-like errors)
   double lux = 310.0;            // arena illuminance (camera misclassification; thesis IR gain), thesis 310 / 147
@@ -105,12 +105,12 @@ struct SimSettings {
   uint64_t robot_errors_seed = 0;
   // sim.remote_bodies: how the world treats `robot_agent --body sim` bodies
   // (sim_agents/README.md): "lockstep" (each tick waits for the body's
-  // command; same host or fast LAN) or "realtime" (the world runs at speed 1
+  // command; same host or fast LAN) or "realtime" (the world runs at time factor 1
   // and uses each body's newest command; remote hosts, lossy links).
   std::string remote_bodies = "lockstep";
 };
 
-// How the trial's log is analysed (DESIGN.md "Analysis definitions").
+// How the trial's log is analysed (docs/design.md section 9, "Analysis definitions").
 struct AnalysisSettings {
   // Band along every wall left out of the coverable area: coverage, T95 and
   // stop.coverage are on the arena minus this band (the IR stand-off keeps

@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   app.add_option("--spec", spec_path, "trial spec YAML (the ground station's format)")->required();
   app.add_option("--robots", robots_arg, "comma-separated slot ids simulated here (default: the spec's sim slots)");
   app.add_option("--remote", remote_arg, "comma-separated slot ids whose controller is a robot_agent --body sim");
-  app.add_option("--speed", speed_arg, "speed factor vs real time, or 'max' (default: the spec's sim.speed)");
+  app.add_option("--speed", speed_arg, "time factor (trial time per real time), or 'max' (default: the spec's sim.time_factor)");
   std::string remote_mode_arg;
   app.add_option("--remote-mode", remote_mode_arg,
                  "lockstep|realtime: how the world waits for --remote bodies (default: the spec's sim.remote_bodies)");
