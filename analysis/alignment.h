@@ -1,4 +1,4 @@
-// Alignment of one robot's dead reckoning to its truth (DESIGN.md "Analysis
+// Alignment of one robot's dead reckoning to its truth (docs/design.md section 9, "Analysis
 // definitions", thesis Table 4-3).
 //
 // Association: for every odometry sample at trial time tau, the truth pose at

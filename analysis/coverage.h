@@ -1,5 +1,5 @@
 // CoverageGrid: the fraction of the arena swept by the robots' bodies, from
-// truth, incrementally (thesis Table 4-1, DESIGN.md "Analysis definitions").
+// truth, incrementally (thesis Table 4-1, docs/design.md section 9, "Analysis definitions").
 //
 // The arena's bounding box (mocap frame) is cut into square cells of
 // `cell_m`; a cell counts when its centre lies inside the arena polygon (and
@@ -36,7 +36,7 @@ struct CoverageOptions {
   double series_period_s = 1.0;    // spacing of the C(t) series points
   double target = 0.95;            // C at which T_target (T95) is taken
   // Band along every wall left out of the coverable area (spec key
-  // analysis.wall_clearance_mm; DESIGN.md "Analysis definitions"). >= 0.
+  // analysis.wall_clearance_mm; docs/design.md section 9, "Analysis definitions"). >= 0.
   double wall_clearance_m = 0.03;
   // Throws std::invalid_argument naming the field.
   void Validate() const;

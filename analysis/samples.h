@@ -1,6 +1,6 @@
 // Plain input records for the trial analysis (analysis).
 //
-// Each struct mirrors one row of the trial log (DESIGN.md "The log") so the
+// Each struct mirrors one row of the trial log (docs/design.md section 8, "The log") so the
 // log reader maps a row to a struct field for field, and the live path maps a
 // DDS sample (swarm::wire type + the recorder's receive time) the same way.
 // No SQLite, DDS or Eigen here: this header is included by the recorder, the

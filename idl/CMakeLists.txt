@@ -37,7 +37,7 @@ if(SWARM_WITH_CYCLONEDDS)
     DEPENDS ${SWARM_IDL}
     COMMENT "idlc swarm.idl"
     VERBATIM)
-  # idlc's .c must be compiled as C: dds_alignof fails in C++ (DESIGN.md).
+  # idlc's .c must be compiled as C: dds_alignof fails in C++.
   add_library(swarm_idl_cyclone STATIC ${_cgen}/swarm.c)
   set_source_files_properties(${_cgen}/swarm.c PROPERTIES LANGUAGE C)
   target_include_directories(swarm_idl_cyclone SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})  # "gen_cyclone/swarm.h"

@@ -1,4 +1,4 @@
-// The topic table of DESIGN.md. Every QoS decision of the system is here.
+// The topic table of docs/design.md (section 4, "Topics"). Every QoS decision of the system is here.
 #include "swarm_dds/topics.h"
 
 #include <stdexcept>

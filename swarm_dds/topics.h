@@ -1,4 +1,4 @@
-// The topic table of DESIGN.md, defined once: name, wire type and QoS.
+// The topic table of docs/design.md (section 4, "Topics"). defined once: name, wire type and QoS.
 //
 // Both backends build their vendor QoS from these vendor-neutral descriptions,
 // so a QoS change is made here and nowhere else.
@@ -50,7 +50,7 @@ struct TopicInfo {
   QosSpec qos;
 };
 
-// The table. Rationale for each QoS is in DESIGN.md's topic table.
+// The table. Rationale for each QoS is in docs/design.md's topic table.
 const TopicInfo& Topic(TopicId id);
 
 // The QoS of a reader of `id`: the topic's, with KEEP_ALL history when

@@ -3,7 +3,7 @@
 // status. The loop (agent_loop.h) feeds it commands and sensor frames; its
 // samples go to an AgentSink.
 //
-// Trial rules (DESIGN.md, issue 3):
+// Trial rules:
 //   - a command whose robot_ids do not list this robot is ignored, and so is
 //     one whose seq is not above the last seen for its trial (re-delivery);
 //   - PREPARE -> READY; START -> new Controller(params, RobotSeed(seed, id)),

@@ -1,7 +1,7 @@
 // The agent's DDS side: writers for swarm/status, swarm/telemetry and
 // swarm/events, and the reader of swarm/trial, whose samples go to the loop's
 // mailbox. The agent never reads another robot's data or any coordinates
-// (DESIGN.md: it only senses itself). The one other reader, for mixed trials
+// (docs/design.md section 1: it only senses itself). The one other reader, for mixed trials
 // and real bodies only, is sim/virtual_ir (DdsVirtualIrInput): IR values, not
 // coordinates, and only this robot's are kept.
 #pragma once

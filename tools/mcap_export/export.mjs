@@ -39,7 +39,7 @@ const foxgloveSchemas = require("@foxglove/schemas/jsonschema");
 export const JSON_SCHEMAS = {
   "swarm.Coverage": {
     title: "swarm.Coverage",
-    description: "Coverage C(t): fraction of the coverable area's cells (the arena minus the wall-clearance band) swept by a robot body (DESIGN.md)",
+    description: "Coverage C(t): fraction of the coverable area's cells (the arena minus the wall-clearance band) swept by a robot body (docs/design.md section 9)",
     type: "object",
     properties: { coverage: { type: "number", minimum: 0, maximum: 1 } },
     required: ["coverage"],
