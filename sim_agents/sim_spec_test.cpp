@@ -5,18 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
 #include "sim_agents/test_util.h"
 
 namespace swarm::sim {
 namespace {
 
 std::string ErrorOf(const SimSpec& s) {
-  try {
-    Validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<std::invalid_argument>([&] { Validate(s); });
 }
 
 SimSpec Good() {

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "common/clock.h"
+#include "common/test_util.h"
 #include "vicon_bridge/test_udp.h"
 
 namespace swarm::vicon {
 namespace {
 
+using common::testing::WhatOf;
 using testing::SendToLoopback;
 
 
@@ -44,12 +46,7 @@ TEST(UdpReceiver, EmptyDatagramAndTimeout) {
 TEST(UdpReceiver, BadOptionsNameTheFlag) {
   UdpReceiverOptions options;
   options.bind_address = "not-an-ip";
-  try {
-    UdpReceiver rx(options);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--bind"), std::string::npos);
-  }
+  EXPECT_NE(WhatOf<std::invalid_argument>([&] { UdpReceiver rx(options); }).find("--bind"), std::string::npos);
   options.bind_address = "0.0.0.0";
   options.port = 70000;
   EXPECT_THROW(UdpReceiver rx(options), std::invalid_argument);

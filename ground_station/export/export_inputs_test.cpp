@@ -9,18 +9,14 @@
 
 #include "ground_station/dashboard/sim_log.h"
 #include "ground_station/log/sqlite_db.h"
+#include "common/test_util.h"
 
 namespace swarm::exporter {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("export_inputs_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return common::testing::FreshTempDir("export_inputs_" + name); }
 
 std::string Read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,4 +1,5 @@
 #include "ground_station/sweep/results_csv.h"
+#include "common/test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +9,7 @@
 namespace swarm::sweep {
 namespace {
 
-std::filesystem::path TempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("sweep_csv_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path TempDir(const std::string& name) { return common::testing::FreshTempDir("sweep_csv_" + name); }
 
 ResultRow Row(const std::string& v, int rep, std::optional<double> t95) {
   ResultRow r;

@@ -1,4 +1,5 @@
 #include "ground_station/sweep/sweep_command.h"
+#include "common/test_util.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,12 +14,7 @@
 namespace swarm::sweep {
 namespace {
 
-std::filesystem::path TempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("sweep_cmd_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path TempDir(const std::string& name) { return common::testing::FreshTempDir("sweep_cmd_" + name); }
 
 const char* kSpec =
     "trial: cmd\n"

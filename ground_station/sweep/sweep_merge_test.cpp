@@ -14,17 +14,14 @@
 #include "ground_station/sweep/sweep_outputs.h"
 #include "ground_station/sweep/sweep_runner.h"
 #include "ground_station/sweep/sweep_status.h"
+#include "common/test_util.h"
 
 namespace swarm::sweep {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("sweep_merge_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return common::testing::FreshTempDir("sweep_merge_" + name, false); }
 
 const char* kSpec =
     "trial: shards\n"

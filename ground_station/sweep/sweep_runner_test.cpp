@@ -11,15 +11,12 @@
 
 #include "ground_station/sweep/sweep_outputs.h"
 #include "ground_station/sweep/sweep_trial.h"
+#include "common/test_util.h"
 
 namespace swarm::sweep {
 namespace {
 
-std::filesystem::path TempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("sweep_run_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
+std::filesystem::path TempDir(const std::string& name) { return common::testing::FreshTempDir("sweep_run_" + name, false); }
 
 // 2 params x 1 value... 2 x 2 grid would be 4 points; keep it 2 points x 2 reps.
 SweepSpec TinyCoverage(double duration_s) {

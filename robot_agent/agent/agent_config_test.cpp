@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 namespace swarm::agent {
 namespace {
 
@@ -16,12 +18,7 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 std::string Error(const std::string& path) {
-  try {
-    LoadAgentConfig(path);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<std::invalid_argument>([&] { LoadAgentConfig(path); });
 }
 
 TEST(AgentConfig, ReadsTheAgentSectionAndIgnoresTheBodysSections) {

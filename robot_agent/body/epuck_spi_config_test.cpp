@@ -1,6 +1,8 @@
 #include "robot_agent/body/epuck_spi_config.h"
 
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
 #include <yaml-cpp/yaml.h>
 
 #include <stdexcept>
@@ -10,12 +12,7 @@ namespace swarm::body {
 namespace {
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    ParseEpuckSpiConfig(YAML::Load(text), "robot.yaml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<std::invalid_argument>([&] { ParseEpuckSpiConfig(YAML::Load(text), "robot.yaml"); });
 }
 
 TEST(EpuckSpiConfig, DefaultsAreTheThesisCalibration) {

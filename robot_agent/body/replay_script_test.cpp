@@ -4,16 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 namespace swarm::body {
 namespace {
 
 std::string Error(const std::string& text) {
-  try {
-    ParseReplayScript(text, "s.txt");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<std::invalid_argument>([&] { ParseReplayScript(text, "s.txt"); });
 }
 
 TEST(ReplayScript, ParsesEveryDirective) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -12,12 +14,7 @@ namespace {
 // desktop can reach are checked: they must name the device and the step.
 
 std::string ErrorOf(const SpidevOptions& options) {
-  try {
-    SpidevDevice device(options);
-  } catch (const SpiError& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<SpiError>([&] { SpidevDevice device(options); });
 }
 
 TEST(SpidevDevice, MissingDeviceNamesThePath) {

@@ -1,6 +1,8 @@
 #include "robot_agent/camera/camera_config.h"
 
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
 #include <yaml-cpp/yaml.h>
 
 #include <stdexcept>
@@ -9,12 +11,7 @@ namespace swarm::camera {
 namespace {
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    ParseCameraConfig(YAML::Load(text), "robot.yaml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<std::invalid_argument>([&] { ParseCameraConfig(YAML::Load(text), "robot.yaml"); });
 }
 
 TEST(CameraConfig, MissingSectionGivesDefaults) {

@@ -4,10 +4,13 @@
 
 #include <stdexcept>
 
+#include "common/test_util.h"
 #include "robot_agent/camera/synthetic_frames.h"
 
 namespace swarm::camera {
 namespace {
+
+using common::testing::WhatOf;
 
 TEST(MemoryFrameSource, CyclesAndSkips) {
   std::vector<cv::Mat> frames;
@@ -44,23 +47,15 @@ TEST(MakeFrameSource, FakeDeviceServesRenderedScenesThroughV4l2) {
 TEST(V4l2FrameSource, MissingDeviceNamesIt) {
   CaptureConfig config;
   config.device = "/dev/video-does-not-exist";
-  try {
-    V4l2FrameSource source(config);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/video-does-not-exist: cannot open"), std::string::npos) << e.what();
-  }
+  const std::string e = WhatOf<std::runtime_error>([&] { V4l2FrameSource source(config); });
+  EXPECT_NE(e.find("/dev/video-does-not-exist: cannot open"), std::string::npos) << e;
 }
 
 TEST(V4l2FrameSource, NotAV4l2DeviceIsRefused) {
   CaptureConfig config;
   config.device = "/dev/null";
-  try {
-    V4l2FrameSource source(config);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/null: VIDIOC_QUERYCAP"), std::string::npos) << e.what();
-  }
+  const std::string e = WhatOf<std::runtime_error>([&] { V4l2FrameSource source(config); });
+  EXPECT_NE(e.find("/dev/null: VIDIOC_QUERYCAP"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
 #include "robot_agent/controller/angles.h"
 #include "robot_agent/controller/controller.h"
 
@@ -10,12 +11,7 @@ namespace swarm::controller {
 namespace {
 
 std::string Error(const Params& p) {
-  try {
-    Validate(p);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return common::testing::WhatOf<std::invalid_argument>([&] { Validate(p); });
 }
 
 TEST(Params, DefaultsAreTheThesisValuesAndValid) {

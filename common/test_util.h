@@ -1,0 +1,32 @@
+// Test-only helpers shared by every folder's tests: a fresh temporary
+// directory, the message of an exception.
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+namespace swarm::common::testing {
+
+// <tmp>/<name>_<pid> (ctest runs each gtest case as its own process, in
+// parallel), emptied; created unless `create` is false.
+inline std::filesystem::path FreshTempDir(const std::string& name, bool create = true) {
+  const auto d = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  if (create) std::filesystem::create_directories(d);
+  return d;
+}
+
+// The what() of the `E` that `f()` throws, "" when it throws nothing.
+template <typename E, typename F>
+std::string WhatOf(F f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace swarm::common::testing
