@@ -21,22 +21,11 @@ analysis::TrialClock SharedClock() {
 }
 
 analysis::TruthSample Truth(const std::string& subject, int64_t t_ns, double x, double y) {
-  analysis::TruthSample s;
-  s.subject = subject;
-  s.t_ns = t_ns;
-  s.x_m = x;
-  s.y_m = y;
-  return s;
+  return {.subject = subject, .t_ns = t_ns, .x_m = x, .y_m = y};
 }
 
 analysis::OdomSample Odom(const std::string& robot, int64_t t_ns, double x, double y, wire::FsmState state) {
-  analysis::OdomSample s;
-  s.robot_id = robot;
-  s.t_ns = t_ns;
-  s.x_m = x;
-  s.y_m = y;
-  s.fsm_state = state;
-  return s;
+  return {.robot_id = robot, .t_ns = t_ns, .x_m = x, .y_m = y, .fsm_state = state};
 }
 
 class TrialModelTest : public ::testing::Test {

@@ -16,6 +16,13 @@ wire::AgentStatus Status(const std::string& id, const std::string& host, wire::A
   return s;
 }
 
+// The status of one agent process (`instance_id`) claiming robot `id`.
+wire::AgentStatus Instance(const std::string& id, uint64_t instance_id) {
+  wire::AgentStatus s = Status(id, "h1");
+  s.instance_id = instance_id;
+  return s;
+}
+
 spec::TrialSpec Spec() {
   return spec::ParseTrialSpec(
       "trial: t\n"
@@ -53,10 +60,8 @@ TEST(AgentDirectory, TracksLastStatusAndLiveliness) {
 // simply one machine): only the instance id tells them apart.
 TEST(AgentDirectory, TwoInstancesOnOneHostNameConflict) {
   AgentDirectory d;
-  wire::AgentStatus first = Status("auto1", "h1");
-  first.instance_id = 0x1111;
-  wire::AgentStatus second = first;
-  second.instance_id = 0x2222;
+  const wire::AgentStatus first = Instance("auto1", 0x1111);
+  const wire::AgentStatus second = Instance("auto1", 0x2222);
   d.OnStatus(first, 100);
   d.OnStatus(first, 120);  // the same process again: no conflict
   EXPECT_FALSE(d.Find("auto1")->conflict);
@@ -77,21 +82,16 @@ TEST(AgentDirectory, TwoInstancesOnOneHostNameConflict) {
 // instance id and is not refused.
 TEST(AgentDirectory, RestartedAgentAfterItsLossIsNotAConflict) {
   AgentDirectory d;
-  wire::AgentStatus old_process = Status("auto1", "h1");
-  old_process.instance_id = 0x1111;
-  wire::AgentStatus restarted = old_process;
-  restarted.instance_id = 0x3333;
-  d.OnStatus(old_process, 100);
+  d.OnStatus(Instance("auto1", 0x1111), 100);
   d.OnLost("auto1", 200);
-  d.OnStatus(restarted, 300);
+  d.OnStatus(Instance("auto1", 0x3333), 300);
   const auto a = d.Find("auto1");
   ASSERT_TRUE(a);
   EXPECT_TRUE(a->alive);
   EXPECT_FALSE(a->conflict);
   EXPECT_EQ(a->status.instance_id, 0x3333u);
   // And a conflict seen before the loss is over once the id is claimed anew.
-  wire::AgentStatus intruder = restarted;
-  intruder.instance_id = 0x4444;
+  const wire::AgentStatus intruder = Instance("auto1", 0x4444);
   d.OnStatus(intruder, 400);
   EXPECT_TRUE(d.Find("auto1")->conflict);
   d.OnLost("auto1", 500);

@@ -6,12 +6,7 @@ namespace swarm::orchestrator {
 namespace {
 
 wire::MocapPose Pose(const std::string& subject, int64_t t_ns, double x, double y) {
-  wire::MocapPose m;
-  m.subject = subject;
-  m.t_ns = t_ns;
-  m.x_m = x;
-  m.y_m = y;
-  return m;
+  return {.subject = subject, .t_ns = t_ns, .x_m = x, .y_m = y};
 }
 
 TEST(LiveMonitor, SharedSimClockSweepsAStripAndIgnoresOthers) {

@@ -9,29 +9,15 @@ using wire::EventKind;
 using wire::ObstacleKind;
 
 analysis::EventSample Point(uint32_t seq, int64_t t_ns, EventKind kind, double x, double y, ObstacleKind obstacle) {
-  analysis::EventSample e;
-  e.robot_id = "r1";
-  e.seq = seq;
-  e.t_ns = t_ns;
-  e.kind = kind;
-  e.point_x_m = x;
-  e.point_y_m = y;
-  e.obstacle_kind = obstacle;
-  return e;
+  return {.robot_id = "r1", .seq = seq, .t_ns = t_ns, .kind = kind, .point_x_m = x, .point_y_m = y,
+          .obstacle_kind = obstacle};
 }
 
 constexpr int64_t kS = 1'000'000'000;
 
 TEST(ResumeFromLog, ReplaysTheMemoryWithFlagsAndCountdowns) {
-  analysis::OdomSample last;
-  last.robot_id = "r1";
-  last.seq = 199;
-  last.t_ns = 100 * kS;
-  last.recv_ns = 555;
-  last.x_m = 0.4;
-  last.y_m = -0.2;
-  last.yaw_rad = 1.5;
-  last.odom_distance_m = 7.5;
+  const analysis::OdomSample last{.robot_id = "r1", .seq = 199, .t_ns = 100 * kS, .recv_ns = 555, .x_m = 0.4,
+                                  .y_m = -0.2, .yaw_rad = 1.5, .odom_distance_m = 7.5};
   analysis::EventSample start;
   start.kind = EventKind::kTrialStart;
   start.seq = 0;

@@ -9,12 +9,7 @@ namespace {
 
 wire::RobotEvent Event(const std::string& robot, const std::string& trial, uint32_t seq,
                        wire::EventKind kind = wire::EventKind::kPointStored) {
-  wire::RobotEvent e;
-  e.robot_id = robot;
-  e.trial_id = trial;
-  e.seq = seq;
-  e.kind = kind;
-  return e;
+  return {.robot_id = robot, .trial_id = trial, .seq = seq, .kind = kind};
 }
 
 TEST(EventLedger, AdmitsEachRobotTrialSeqOnce) {

@@ -101,12 +101,7 @@ TEST(Recorder, RecordsEveryTopicAcrossVendorsWithBothTimes) {
 }
 
 wire::RobotEvent Event(const std::string& robot, const std::string& trial, uint32_t seq, wire::EventKind kind) {
-  wire::RobotEvent e;
-  e.robot_id = robot;
-  e.trial_id = trial;
-  e.seq = seq;
-  e.kind = kind;
-  return e;
+  return {.robot_id = robot, .trial_id = trial, .seq = seq, .kind = kind};
 }
 
 // A recorder that starts after a robot's first events (transient-local) gets
