@@ -268,6 +268,24 @@ int64_t EventsOfKind(const std::string& path, const std::string& kind) {
   return q.Step() ? q.ColumnInt(0) : -1;
 }
 
+// A fake real agent k1 on `domain` (it waits for a START).
+orchestrator::SimProcessOptions RealAgentK1(const std::string& spec, const std::string& domain) {
+  return {SWARM_FAKE_AGENTS_EXE,
+          {"--spec", spec, "--robots", "k1", "--kind", "real", "--domain", domain, "--log-level", "warn"},
+          ""};
+}
+
+// START of `trial_id` for k1, ending by itself after `duration_s`.
+wire::TrialCommand StartK1(const std::string& trial_id, double duration_s) {
+  wire::TrialCommand start;
+  start.trial_id = trial_id;
+  start.action = wire::TrialAction::kStart;
+  start.seq = 1;
+  start.robot_ids = {"k1"};
+  start.duration_s = duration_s;
+  return start;
+}
+
 // The ground station that started the trial is gone (its START with it):
 // `record --spec` started afterwards learns the trial from the running
 // agent, writes the trial row itself, gets the agent's earlier events
@@ -276,20 +294,11 @@ int64_t EventsOfKind(const std::string& path, const std::string& kind) {
 TEST(SwarmGs, RecordWithSpecTakesOverATrialWhoseGroundStationIsGone) {
   log::testing::TempLog tmp("gs_takeover");
   const std::string spec = WriteSpec(tmp.dir(), 8.0);
-  orchestrator::SimProcess agent({SWARM_FAKE_AGENTS_EXE,
-                                  {"--spec", spec, "--robots", "k1", "--kind", "real", "--domain", "122",
-                                   "--log-level", "warn"},
-                                  ""});
+  orchestrator::SimProcess agent(RealAgentK1(spec, "122"));
   {
     auto gs = dds::Participant::Create({dds::Vendor::kFastDds, 122, "dead-gs", ""});
     dds::Writer<wire::TrialCommand> trial(*gs);
-    wire::TrialCommand start;
-    start.trial_id = "k-2";
-    start.action = wire::TrialAction::kStart;
-    start.seq = 1;
-    start.robot_ids = {"k1"};
-    start.duration_s = 8.0;
-    ASSERT_TRUE(trial.Write(start));
+    ASSERT_TRUE(trial.Write(StartK1("k-2", 8.0)));
     ASSERT_TRUE(Within(20, [&] { return trial.MatchedReaders() > 0; }));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   }  // the ground station and its transient-local START are gone
@@ -318,19 +327,10 @@ TEST(SwarmGs, RecordResumeContinuesTheKilledRecordingsTrial) {
   const std::string log_path = (tmp.dir() / "rec" / "log.db").string();
   orchestrator::SimProcess first(
       {SWARM_GS_EXE, {"record", "--domain", "123", "--out", log_path, "--spec", spec, "--log-level", "warn"}, ""});
-  orchestrator::SimProcess agent({SWARM_FAKE_AGENTS_EXE,
-                                  {"--spec", spec, "--robots", "k1", "--kind", "real", "--domain", "123",
-                                   "--log-level", "warn"},
-                                  ""});
+  orchestrator::SimProcess agent(RealAgentK1(spec, "123"));
   auto gs = dds::Participant::Create({dds::Vendor::kFastDds, 123, "gs", ""});
   dds::Writer<wire::TrialCommand> trial(*gs);
-  wire::TrialCommand start;
-  start.trial_id = "k-3";
-  start.action = wire::TrialAction::kStart;
-  start.seq = 1;
-  start.robot_ids = {"k1"};
-  start.duration_s = 6.0;
-  ASSERT_TRUE(trial.Write(start));
+  ASSERT_TRUE(trial.Write(StartK1("k-3", 6.0)));
   // Killed once the log holds the trial row and the first event.
   ASSERT_TRUE(Within(30, [&] {
     if (!fs::exists(log_path)) return false;

@@ -49,9 +49,7 @@ std::string RawRequest(int port, const std::string& request) {
 class DashboardServerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    SyntheticLogOptions o{.path = TempLog("server_finished")};
-    o.trial.robots = 3;
-    o.trial.duration_s = 20.0;
+    SyntheticLogOptions o = TempSyntheticLog("server_finished", 3, 20.0);
     SyntheticLog log(o);
     log.AdvanceTo(20.0);
     log.Stop();
@@ -201,9 +199,7 @@ TEST(DashboardServer, StartFailsClearly) {
 }
 
 TEST(DashboardRunObserver, ServesTheTrialLogOnceItIsOpenedAndSurvivesABusyPort) {
-  SyntheticLogOptions o{.path = TempLog("server_observer")};
-  o.trial.robots = 1;
-  o.trial.duration_s = 2.0;
+  SyntheticLogOptions o = TempSyntheticLog("server_observer", 1, 2.0);
   SyntheticLog log(o);
   log.AdvanceTo(1.0);
 
@@ -228,9 +224,7 @@ TEST(DashboardRunObserver, ServesTheTrialLogOnceItIsOpenedAndSurvivesABusyPort) 
 }
 
 TEST(DashboardServer, StreamPushesUpdatesAsTheLogGrows) {
-  SyntheticLogOptions o{.path = TempLog("server_live")};
-  o.trial.robots = 2;
-  o.trial.duration_s = 20.0;
+  SyntheticLogOptions o = TempSyntheticLog("server_live", 2, 20.0);
   SyntheticLog log(o);
   log.AdvanceTo(2.0);
   DashboardOptions options;

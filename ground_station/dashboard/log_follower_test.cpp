@@ -32,9 +32,7 @@ void PollAll(LogFollower& f) {
 }
 
 TEST(LogFollower, FinishedLogGivesTheWholeTrial) {
-  SyntheticLogOptions o{.path = TempLog("finished")};
-  o.trial.robots = 3;
-  o.trial.duration_s = 30.0;
+  SyntheticLogOptions o = TempSyntheticLog("finished", 3, 30.0);
   o.trial.odom_scale_x = o.trial.odom_scale_y = 1.2;
   SyntheticLog log(o);
   log.AdvanceTo(30.0);
@@ -67,9 +65,7 @@ TEST(LogFollower, FinishedLogGivesTheWholeTrial) {
 }
 
 TEST(LogFollower, GrowingLogIsFollowedWithoutRebuilding) {
-  SyntheticLogOptions o{.path = TempLog("growing")};
-  o.trial.robots = 2;
-  o.trial.duration_s = 20.0;
+  SyntheticLogOptions o = TempSyntheticLog("growing", 2, 20.0);
   SyntheticLog log(o);
   log.AdvanceTo(5.0);
   LogFollower f(o.path, FollowerOptions{});
@@ -119,9 +115,7 @@ TEST(LogFollower, ArenaCommittedAfterTheFirstPollIsPickedUp) {
 
 TEST(LogFollower, RecorderAlignedClockPutsSourcesOnTheTrialAxis) {
   // Real robots: mocap stamps an arbitrary epoch, robots their own clocks.
-  SyntheticLogOptions o{.path = TempLog("aligned")};
-  o.trial.robots = 2;
-  o.trial.duration_s = 10.0;
+  SyntheticLogOptions o = TempSyntheticLog("aligned", 2, 10.0);
   o.trial.shared_clock = false;
   SyntheticLog log(o);
   log.AdvanceTo(10.0);

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ground_station/dashboard/synthetic_log.h"
+
 namespace swarm::dashboard::testing {
 
 inline std::filesystem::path TempLogDirectory() {
@@ -30,6 +32,14 @@ inline std::string TempLog(const std::string& name) {
   const auto path = dir / (name + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
   return path.string();
+}
+
+// A synthetic log of `robots` robots over `duration_s`, at TempLog(name).
+inline SyntheticLogOptions TempSyntheticLog(const std::string& name, int robots, double duration_s) {
+  SyntheticLogOptions o{.path = TempLog(name)};
+  o.trial.robots = robots;
+  o.trial.duration_s = duration_s;
+  return o;
 }
 
 }  // namespace swarm::dashboard::testing
