@@ -1,5 +1,7 @@
 #include "robot_agent/controller/ir_debouncer.h"
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace swarm::controller {
@@ -10,6 +12,20 @@ std::array<uint16_t, 8> Ir(int sensor, uint16_t value) {
   ir[sensor] = value;
   return ir;
 }
+
+constexpr int kNo = -1;  // Update() confirmed no sensor
+
+// Update() once for each of `sensors` (one sensor at 900 per tick): what each
+// tick confirmed.
+std::vector<int> Feed(IrDebouncer& debouncer, const std::vector<int>& sensors) {
+  std::vector<int> confirmed;
+  for (int sensor : sensors) {
+    const auto r = debouncer.Update(Ir(sensor, 900));
+    confirmed.push_back(r ? *r : kNo);
+  }
+  return confirmed;
+}
+using Confirmed = std::vector<int>;
 
 TEST(WinningSensor, MaxSensorAtOrAboveThresholdWins) {
   std::array<uint16_t, 8> ir{100, 250, 300, 0, 0, 260, 199, 0};
@@ -57,11 +73,7 @@ TEST(IrDebouncerText, ConfirmedAfterTheFirstReadingAndFourMoreTicks) {
 TEST(IrDebouncerText, ChangedIdAfter40msReturnsTheNewIdWithoutRestarting) {
   // "... has changed ... the program will return the new ID"
   IrDebouncer debouncer(200, 4);
-  EXPECT_EQ(debouncer.Update(Ir(1, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(1, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), 2);  // still the 5th tick, not restarted
+  EXPECT_EQ(Feed(debouncer, {1, 1, 2, 2, 2}), (Confirmed{kNo, kNo, kNo, kNo, 2}));  // still the 5th tick, not restarted
 }
 
 TEST(IrDebouncerText, NoSensorOverThresholdAfter40msGoesBackToMoving) {
@@ -91,11 +103,7 @@ TEST(IrDebouncerText, OnlyTheReadingAfter40msDecides) {
 // { sensorID = -1; sensorcount++; } else sensorcount = 0;"
 TEST(IrDebouncerAppendix, FourSuppressedTicksThenTheFifthConfirmsAnyId) {
   IrDebouncer debouncer(200, 4, wire::DebounceMode::kAppendix);
-  EXPECT_EQ(debouncer.Update(Ir(0, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(1, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(5, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(6, 900)), 6);
+  EXPECT_EQ(Feed(debouncer, {0, 1, 2, 5, 6}), (Confirmed{kNo, kNo, kNo, kNo, 6}));
 }
 
 TEST(IrDebouncerAppendix, ATickWithNothingResetsTheCount) {
@@ -115,23 +123,15 @@ TEST(IrDebouncerConsecutive, ThreeTickSpikeIsIgnored) {
 
 TEST(IrDebouncerConsecutive, FourTickDetectionIsConfirmedOnTheFourthTick) {
   IrDebouncer debouncer(200, 4, wire::DebounceMode::kConsecutive);
-  EXPECT_EQ(debouncer.Update(Ir(5, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(5, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(5, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(5, 900)), 5);
+  EXPECT_EQ(Feed(debouncer, {5, 5, 5, 5}), (Confirmed{kNo, kNo, kNo, 5}));
   EXPECT_EQ(debouncer.count(), 0);  // restarted
 }
 
 TEST(IrDebouncerConsecutive, ChangedWinnerRestartsTheCount) {
   IrDebouncer debouncer(200, 4, wire::DebounceMode::kConsecutive);
-  EXPECT_EQ(debouncer.Update(Ir(1, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(1, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(1, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), std::nullopt);  // new winner: count 1
+  EXPECT_EQ(Feed(debouncer, {1, 1, 1, 2}), (Confirmed{kNo, kNo, kNo, kNo}));  // new winner: count 1
   EXPECT_EQ(debouncer.candidate(), 2);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), std::nullopt);
-  EXPECT_EQ(debouncer.Update(Ir(2, 900)), 2);
+  EXPECT_EQ(Feed(debouncer, {2, 2, 2}), (Confirmed{kNo, kNo, 2}));
 }
 
 TEST(IrDebouncerConsecutive, BackSensorNeverConfirms) {
