@@ -38,6 +38,16 @@ if(NOT SWARM_ROBOT_ONLY)
   find_package(SQLite3 REQUIRED)
 endif()
 find_package(spdlog REQUIRED)
+# swarm::spdlog: the robot's build compiles the few spdlog functions it uses
+# into the agent (header-only); the shared libspdlog would be ~0.5 MB of an
+# idle agent's resident memory (robot_agent/README_hardware.md, Footprint).
+add_library(swarm_spdlog INTERFACE)
+add_library(swarm::spdlog ALIAS swarm_spdlog)
+if(SWARM_ROBOT_ONLY)
+  target_link_libraries(swarm_spdlog INTERFACE spdlog::spdlog_header_only)
+else()
+  target_link_libraries(swarm_spdlog INTERFACE spdlog::spdlog)
+endif()
 include(cmake/FindYamlCppTarget.cmake)  # yaml-cpp's config, or its library alone (cross builds)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

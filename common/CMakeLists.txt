@@ -5,7 +5,7 @@
 add_library(swarm_common STATIC logging.cpp signals.cpp child_process.cpp)
 target_compile_options(swarm_common PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarm_common PUBLIC spdlog::spdlog)
+target_link_libraries(swarm_common PUBLIC swarm::spdlog)
 
 # The one JSON text writer (report, dashboard, the spec's params_json).
 add_library(swarm_json STATIC json_writer.cpp)

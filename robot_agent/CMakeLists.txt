@@ -46,7 +46,7 @@ target_link_libraries(robot_agent_core PUBLIC swarm_controller Threads::Threads 
 add_executable(robot_agent agent/robot_agent_main.cpp agent/dds_agent_io.cpp)
 target_compile_options(robot_agent PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(robot_agent PRIVATE robot_agent_core robot_agent_bodies swarm_common swarm_dds
-                      swarm_dds_cli CLI11::CLI11 spdlog::spdlog)
+                      swarm_dds_cli CLI11::CLI11 swarm::spdlog)
 
 # One gtest binary for the whole folder. Other folders append their test
 # sources to ROBOT_AGENT_TEST_SOURCES (and libraries to ROBOT_AGENT_TEST_LIBS).

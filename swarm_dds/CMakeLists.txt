@@ -5,13 +5,13 @@ add_library(swarm_dds STATIC topics.cpp participant.cpp security.cpp)
 target_compile_options(swarm_dds PRIVATE ${SWARM_WARNINGS})
 # OpenSSL's libcrypto checks an identity's certificate before a vendor sees it.
 find_package(OpenSSL REQUIRED)
-target_link_libraries(swarm_dds PUBLIC swarm_wire swarm_common Threads::Threads PRIVATE spdlog::spdlog OpenSSL::Crypto)
+target_link_libraries(swarm_dds PUBLIC swarm_wire swarm_common Threads::Threads PRIVATE swarm::spdlog OpenSSL::Crypto)
 set_target_properties(swarm_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The DDS command-line flags every executable shares (dds_cli.h).
 add_library(swarm_dds_cli STATIC dds_cli.cpp)
 target_compile_options(swarm_dds_cli PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_dds_cli PUBLIC swarm_dds swarm_common CLI11::CLI11 PRIVATE spdlog::spdlog)
+target_link_libraries(swarm_dds_cli PUBLIC swarm_dds swarm_common CLI11::CLI11 PRIVATE swarm::spdlog)
 
 if(SWARM_WITH_FASTDDS)
   target_sources(swarm_dds PRIVATE fastdds/convert.cpp fastdds/fastdds_participant.cpp)

@@ -30,7 +30,7 @@ swarm_add_test(camera_test
 if(TARGET swarm::opencv_imgcodecs)
   add_library(swarm_camera_tools STATIC calibrate.cpp calibrate_camera_cli.cpp)
   target_compile_options(swarm_camera_tools PRIVATE ${SWARM_WARNINGS})
-  target_link_libraries(swarm_camera_tools PUBLIC swarm_camera swarm::opencv_imgcodecs spdlog::spdlog CLI11::CLI11)
+  target_link_libraries(swarm_camera_tools PUBLIC swarm_camera swarm::opencv_imgcodecs swarm::spdlog CLI11::CLI11)
 
   add_executable(epuck_calibrate_camera epuck_calibrate_camera_main.cpp)
   target_compile_options(epuck_calibrate_camera PRIVATE ${SWARM_WARNINGS})
