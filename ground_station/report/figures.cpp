@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
+
+#include <opencv2/imgproc.hpp>
 
 #include "ground_station/report/plot.h"
 
@@ -39,6 +41,19 @@ void DrawArena(Axes& ax, const analysis::ArenaPolygon& arena) {
 Range Pad(Range r, double frac) {
   const double pad = std::max(1e-3, frac * (r.hi - r.lo));
   return {r.lo - pad, r.hi + pad};
+}
+
+// A map plot of [x] x [y] (m) padded by 3 %, `plot_w_px` wide and as high as
+// the equal aspect wants within [250, 900] px.
+struct MapFrame {
+  Range x, y;
+  int plot_w_px = 0;
+  int plot_h_px = 0;
+};
+MapFrame MapFrameFor(Range x, Range y, int plot_w_px) {
+  MapFrame f{Pad(x, 0.03), Pad(y, 0.03), plot_w_px, 0};
+  f.plot_h_px = std::clamp(static_cast<int>(plot_w_px * (f.y.hi - f.y.lo) / (f.x.hi - f.x.lo)), 250, 900);
+  return f;
 }
 
 // Coverage map cell colours (BGR).
@@ -162,12 +177,10 @@ cv::Mat DrawRobot(const TrialAnalysis& a, const analysis::RobotResult& r, int wi
     xr = {std::min({xr.lo, p.se2_x_m, p.truth_x_m}), std::max({xr.hi, p.se2_x_m, p.truth_x_m})};
     yr = {std::min({yr.lo, p.se2_y_m, p.truth_y_m}), std::max({yr.hi, p.se2_y_m, p.truth_y_m})};
   }
-  xr = Pad(xr, 0.03);
-  yr = Pad(yr, 0.03);
-  const int plot_w = width_px - 300;
-  const int plot_h = std::clamp(static_cast<int>(plot_w * (yr.hi - yr.lo) / (xr.hi - xr.lo)), 250, 900);
-  cv::Mat img = Canvas(width_px, plot_h + 120);
-  Axes ax(img, cv::Rect(90, 50, plot_w, plot_h), xr, yr, true);
+  const MapFrame frame = MapFrameFor(xr, yr, width_px - 300);
+  const int plot_w = frame.plot_w_px;
+  cv::Mat img = Canvas(width_px, frame.plot_h_px + 120);
+  Axes ax(img, cv::Rect(90, 50, plot_w, frame.plot_h_px), frame.x, frame.y, true);
   ax.DrawFrame("x (m)", "y (m)", r.agent.robot_id + ": truth vs dead reckoning aligned into the arena (mocap frame)");
   DrawArena(ax, a.arena);
   std::vector<cv::Point2d> truth, se2, sim2;
@@ -223,15 +236,13 @@ cv::Mat DrawSelfMap(const analysis::RobotResult& r, double robot_radius_m, int w
   for (const cv::Point2d& p : path) grow(p.x, p.y);
   for (const auto& p : r.boundary_points_odom) grow(p.x_m, p.y_m);
   for (const auto& p : r.robot_points_odom) grow(p.x_m, p.y_m);
-  xr = Pad(xr, 0.03);
-  yr = Pad(yr, 0.03);
-  const int plot_w = width_px - 290;
-  const int plot_h = std::clamp(static_cast<int>(plot_w * (yr.hi - yr.lo) / (xr.hi - xr.lo)), 250, 900);
-  cv::Mat img = Canvas(width_px, plot_h + 120);
-  Axes ax(img, cv::Rect(90, 50, plot_w, plot_h), xr, yr, true);
+  const MapFrame frame = MapFrameFor(xr, yr, width_px - 290);
+  const int plot_w = frame.plot_w_px;
+  cv::Mat img = Canvas(width_px, frame.plot_h_px + 120);
+  Axes ax(img, cv::Rect(90, 50, plot_w, frame.plot_h_px), frame.x, frame.y, true);
   ax.DrawFrame("x (m)", "y (m)", r.agent.robot_id + ": self-map, the robot's own dead-reckoned frame (the thesis's maps)");
   // The body's swept band: a line as wide as the body, in pixels of this plot.
-  const double px_per_m = plot_w / std::max(1e-9, xr.hi - xr.lo);
+  const double px_per_m = plot_w / std::max(1e-9, frame.x.hi - frame.x.lo);
   const int body_px = std::max(1, static_cast<int>(std::lround(2.0 * robot_radius_m * px_per_m)));
   ax.Polyline(path, cv::Scalar(kCoveredColor), body_px);
   ax.Polyline(path, colors::kBlue, 1);
@@ -255,90 +266,125 @@ cv::Mat DrawSelfMap(const analysis::RobotResult& r, double robot_radius_m, int w
   return img;
 }
 
-cv::Mat DrawErrors(const TrialAnalysis& a, int width_px) {
-  const int panel_h = 300;
-  const int h = 2 * panel_h + 175;
-  cv::Mat img = Canvas(width_px, h);
-  const size_t n = a.robots.size();
-  const double groups = static_cast<double>(n + 1);  // robots + mean
-  struct Stats {
-    double sum = 0, sum2 = 0;
-    int n = 0;
-    void Add(double v) { sum += v, sum2 += v * v, ++n; }
-    double mean() const { return n ? sum / n : 0.0; }
-    double sd() const { return n > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : 0.0; }
-  } ex, ey, sc, ate;
-  double top = 150.0, ate_top = 0.05;
+namespace {
+
+// Mean and sample standard deviation of what was added.
+struct MeanSd {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  void Add(double v) { sum += v, sum2 += v * v, ++n; }
+  double mean() const { return n ? sum / n : 0.0; }
+  double sd() const { return n > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : 0.0; }
+};
+
+// The robots' error ratios (%) and ATE (m) across robots, and the tops of
+// the two panels' y axes.
+struct ErrorStats {
+  MeanSd ex, ey, sc, ate;
+  double top = 150.0;   // %
+  double ate_top = 0.05;  // m
+};
+
+ErrorStats ErrorStatsOf(const TrialAnalysis& a) {
+  ErrorStats s;
   for (const auto& r : a.robots) {
     const auto& al = r.alignment;
-    if (al.extent_ratio_x) ex.Add(100 * *al.extent_ratio_x);
-    if (al.extent_ratio_y) ey.Add(100 * *al.extent_ratio_y);
-    if (al.scale) sc.Add(100 * *al.scale);
-    if (al.ate_rmse_m) ate.Add(*al.ate_rmse_m);
+    if (al.extent_ratio_x) s.ex.Add(100 * *al.extent_ratio_x);
+    if (al.extent_ratio_y) s.ey.Add(100 * *al.extent_ratio_y);
+    if (al.scale) s.sc.Add(100 * *al.scale);
+    if (al.ate_rmse_m) s.ate.Add(*al.ate_rmse_m);
     for (const auto& v : {al.extent_ratio_x, al.extent_ratio_y, al.scale}) {
-      if (v) top = std::max(top, 100 * *v);
+      if (v) s.top = std::max(s.top, 100 * *v);
     }
-    if (al.ate_rmse_m) ate_top = std::max(ate_top, *al.ate_rmse_m);
+    if (al.ate_rmse_m) s.ate_top = std::max(s.ate_top, *al.ate_rmse_m);
   }
-  top = std::max({top, ex.mean() + ex.sd(), ey.mean() + ey.sd(), sc.mean() + sc.sd()});
-  ate_top = std::max(ate_top, ate.mean() + ate.sd());
-  const int plot_w = width_px - 90 - 190;
-  const int lx = 90 + plot_w + 15;
+  s.top = std::max({s.top, s.ex.mean() + s.ex.sd(), s.ey.mean() + s.ey.sd(), s.sc.mean() + s.sc.sd()});
+  s.ate_top = std::max(s.ate_top, s.ate.mean() + s.ate.sd());
+  return s;
+}
 
-  auto bar = [](Axes& axes, double g, int slot, int slots, const std::optional<double>& v, const cv::Scalar& color) {
-    if (!v) return;
-    const double w = 0.8 / slots;
-    const double x0 = g + 0.1 + slot * w;
-    axes.Box(x0, 0.0, x0 + w * 0.9, *v, color);
-  };
-  auto whisker = [&img](Axes& axes, double x, double mean, double sd) {
-    const cv::Point p0 = axes.ToPixel(x, mean - sd), p1 = axes.ToPixel(x, mean + sd);
-    cv::line(img, p0, p1, colors::kBlack, 1, cv::LINE_AA);
-    cv::line(img, p0 + cv::Point(-5, 0), p0 + cv::Point(5, 0), colors::kBlack, 1);
-    cv::line(img, p1 + cv::Point(-5, 0), p1 + cv::Point(5, 0), colors::kBlack, 1);
-  };
-  auto group_label = [&img](Axes& axes, double g, const std::string& s) {
-    const cv::Point p = axes.ToPixel(g + 0.5, axes.y().lo);
-    PutText(img, s, {p.x - TextWidth(s, 0.42) / 2, p.y + 20}, 0.42);
-  };
-  auto pct = [](const std::optional<double>& v) { return v ? std::optional<double>(100 * *v) : std::nullopt; };
+// Bar `slot` of `slots` in group g (one group a robot, the last the mean).
+void Bar(Axes& axes, double g, int slot, int slots, const std::optional<double>& v, const cv::Scalar& color) {
+  if (!v) return;
+  const double w = 0.8 / slots;
+  const double x0 = g + 0.1 + slot * w;
+  axes.Box(x0, 0.0, x0 + w * 0.9, *v, color);
+}
 
-  // Top: ratios in percent (Table 4-3).
-  Axes ax(img, cv::Rect(90, 50, plot_w, panel_h), {0.0, groups}, {0.0, top * 1.1});
+// mean +/- sd at x.
+void Whisker(cv::Mat& img, Axes& axes, double x, double mean, double sd) {
+  const cv::Point p0 = axes.ToPixel(x, mean - sd), p1 = axes.ToPixel(x, mean + sd);
+  cv::line(img, p0, p1, colors::kBlack, 1, cv::LINE_AA);
+  cv::line(img, p0 + cv::Point(-5, 0), p0 + cv::Point(5, 0), colors::kBlack, 1);
+  cv::line(img, p1 + cv::Point(-5, 0), p1 + cv::Point(5, 0), colors::kBlack, 1);
+}
+
+void GroupLabel(cv::Mat& img, Axes& axes, double g, const std::string& s) {
+  const cv::Point p = axes.ToPixel(g + 0.5, axes.y().lo);
+  PutText(img, s, {p.x - TextWidth(s, 0.42) / 2, p.y + 20}, 0.42);
+}
+
+std::optional<double> Percent(const std::optional<double>& v) {
+  return v ? std::optional<double>(100 * *v) : std::nullopt;
+}
+
+// Top panel: extent ratios and scale in percent (Table 4-3).
+void DrawRatioPanel(cv::Mat& img, const TrialAnalysis& a, const ErrorStats& st, cv::Rect area, int legend_x) {
+  const size_t n = a.robots.size();
+  const double groups = static_cast<double>(n + 1);  // robots + mean
+  Axes ax(img, area, {0.0, groups}, {0.0, st.top * 1.1});
   ax.set_x_tick_labels(false);
   ax.DrawFrame("", "error ratio (%)", "Self-scale error per robot (thesis Table 4-3); 100 % = no error");
   ax.HorizontalLine(100.0, colors::kBlack, 1, true);
-  const cv::Scalar cx = colors::Series(0), cy = colors::Series(1), cs = colors::Series(2), ca = colors::Series(3);
+  const cv::Scalar cx = colors::Series(0), cy = colors::Series(1), cs = colors::Series(2);
   for (size_t k = 0; k < n; ++k) {
     const auto& al = a.robots[k].alignment;
     const double g = static_cast<double>(k);
-    bar(ax, g, 0, 3, pct(al.extent_ratio_x), cx);
-    bar(ax, g, 1, 3, pct(al.extent_ratio_y), cy);
-    bar(ax, g, 2, 3, pct(al.scale), cs);
-    group_label(ax, g, a.robots[k].agent.robot_id);
+    Bar(ax, g, 0, 3, Percent(al.extent_ratio_x), cx);
+    Bar(ax, g, 1, 3, Percent(al.extent_ratio_y), cy);
+    Bar(ax, g, 2, 3, Percent(al.scale), cs);
+    GroupLabel(img, ax, g, a.robots[k].agent.robot_id);
   }
   const double gm = static_cast<double>(n);
   const double w3 = 0.8 / 3;
-  if (ex.n) bar(ax, gm, 0, 3, ex.mean(), cx), whisker(ax, gm + 0.1 + 0.45 * w3, ex.mean(), ex.sd());
-  if (ey.n) bar(ax, gm, 1, 3, ey.mean(), cy), whisker(ax, gm + 0.1 + 1.45 * w3, ey.mean(), ey.sd());
-  if (sc.n) bar(ax, gm, 2, 3, sc.mean(), cs), whisker(ax, gm + 0.1 + 2.45 * w3, sc.mean(), sc.sd());
-  group_label(ax, gm, "mean +/- sd");
-  Legend(img, {lx, 50}, {{"extent ratio x", cx}, {"extent ratio y", cy}, {"scale s, Sim(2)", cs}});
+  if (st.ex.n) Bar(ax, gm, 0, 3, st.ex.mean(), cx), Whisker(img, ax, gm + 0.1 + 0.45 * w3, st.ex.mean(), st.ex.sd());
+  if (st.ey.n) Bar(ax, gm, 1, 3, st.ey.mean(), cy), Whisker(img, ax, gm + 0.1 + 1.45 * w3, st.ey.mean(), st.ey.sd());
+  if (st.sc.n) Bar(ax, gm, 2, 3, st.sc.mean(), cs), Whisker(img, ax, gm + 0.1 + 2.45 * w3, st.sc.mean(), st.sc.sd());
+  GroupLabel(img, ax, gm, "mean +/- sd");
+  Legend(img, {legend_x, area.y}, {{"extent ratio x", cx}, {"extent ratio y", cy}, {"scale s, Sim(2)", cs}});
+}
 
-  // Bottom: ATE after SE(2).
-  Axes ax2(img, cv::Rect(90, 50 + panel_h + 80, plot_w, panel_h), {0.0, groups}, {0.0, ate_top * 1.15});
+// Bottom panel: ATE after SE(2), m.
+void DrawAtePanel(cv::Mat& img, const TrialAnalysis& a, const ErrorStats& st, cv::Rect area, int legend_x) {
+  const size_t n = a.robots.size();
+  const double groups = static_cast<double>(n + 1);  // robots + mean
+  const cv::Scalar ca = colors::Series(3);
+  Axes ax2(img, area, {0.0, groups}, {0.0, st.ate_top * 1.15});
   ax2.set_x_tick_labels(false);
   ax2.DrawFrame("", "ATE RMSE (m)", "Trajectory error after the SE(2) fit");
   for (size_t k = 0; k < n; ++k) {
-    bar(ax2, static_cast<double>(k), 0, 1, a.robots[k].alignment.ate_rmse_m, ca);
-    group_label(ax2, static_cast<double>(k), a.robots[k].agent.robot_id);
+    Bar(ax2, static_cast<double>(k), 0, 1, a.robots[k].alignment.ate_rmse_m, ca);
+    GroupLabel(img, ax2, static_cast<double>(k), a.robots[k].agent.robot_id);
   }
-  if (ate.n) {
-    bar(ax2, gm, 0, 1, ate.mean(), ca);
-    whisker(ax2, gm + 0.5, ate.mean(), ate.sd());
+  const double gm = static_cast<double>(n);
+  if (st.ate.n) {
+    Bar(ax2, gm, 0, 1, st.ate.mean(), ca);
+    Whisker(img, ax2, gm + 0.5, st.ate.mean(), st.ate.sd());
   }
-  group_label(ax2, gm, "mean +/- sd");
-  Legend(img, {lx, 50 + panel_h + 80}, {{"ATE RMSE, SE(2)", ca}});
+  GroupLabel(img, ax2, gm, "mean +/- sd");
+  Legend(img, {legend_x, area.y}, {{"ATE RMSE, SE(2)", ca}});
+}
+
+}  // namespace
+
+cv::Mat DrawErrors(const TrialAnalysis& a, int width_px) {
+  const int panel_h = 300;
+  cv::Mat img = Canvas(width_px, 2 * panel_h + 175);
+  const ErrorStats stats = ErrorStatsOf(a);
+  const int plot_w = width_px - 90 - 190;
+  const int lx = 90 + plot_w + 15;
+  DrawRatioPanel(img, a, stats, cv::Rect(90, 50, plot_w, panel_h), lx);
+  DrawAtePanel(img, a, stats, cv::Rect(90, 50 + panel_h + 80, plot_w, panel_h), lx);
   return img;
 }
 
