@@ -39,6 +39,14 @@ inline RobotSpec Robot(const std::string& id, double x, double y, double yaw) {
   return r;
 }
 
+// A real robot's body: the world moves it only by SetExternalPose (mocap).
+inline RobotSpec RealBody(const std::string& id) {
+  RobotSpec r;
+  r.id = id;
+  r.body = BodyKind::kReal;
+  return r;
+}
+
 // n robots on a grid in a w x h rectangle, spaced `pitch` apart, yaw varying.
 inline void PlaceGrid(SimSpec& s, int n, double pitch) {
   const int cols = static_cast<int>((s.arena.width_m - pitch) / pitch) + 1;

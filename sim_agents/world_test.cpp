@@ -259,10 +259,7 @@ TEST(World, StandInPassesThroughTheBodyItReplacesUntilApart) {
   standin.resumed = true;
   standin.passes_through = "a.body";
   spec.robots.push_back(standin);
-  RobotSpec body;
-  body.id = "a.body";
-  body.body = BodyKind::kReal;
-  spec.robots.push_back(body);
+  spec.robots.push_back(testing::RealBody("a.body"));
   World w(spec);
   w.SetExternalPose(1, {1.0, 1.0, 0.0});  // the dead body, exactly under the stand-in
   controller::SensorFrame f;
@@ -286,10 +283,7 @@ TEST(World, OverlappingBodiesMayOnlySeparate) {
   RobotSpec a = testing::Robot("a", 1.0, 1.0, 0.0);
   a.resumed = true;
   spec.robots.push_back(a);
-  RobotSpec body;
-  body.id = "b";
-  body.body = BodyKind::kReal;
-  spec.robots.push_back(body);
+  spec.robots.push_back(testing::RealBody("b"));
   World w(spec);
   w.SetExternalPose(1, {1.05, 1.0, 0.0});  // overlapping, ahead
   for (int t = 0; t < 50; ++t) w.Step(Commands(2, 0.1, 0.1));
@@ -301,15 +295,9 @@ TEST(World, OverlappingBodiesMayOnlySeparate) {
 TEST(World, VirtualIrIncludesStandInsOfOtherProcesses) {
   SimSpec spec = testing::PerfectSpec();
   spec.robots.push_back(testing::Robot("sim", 0.3, 0.3, 0.0));
-  RobotSpec real;
-  real.id = "real";
-  real.body = BodyKind::kReal;
-  spec.robots.push_back(real);
-  RobotSpec other = real;
-  other.id = "other";
-  spec.robots.push_back(other);
-  RobotSpec standin = real;
-  standin.id = "other.standin";
+  spec.robots.push_back(testing::RealBody("real"));
+  spec.robots.push_back(testing::RealBody("other"));
+  RobotSpec standin = testing::RealBody("other.standin");
   standin.virtual_body = true;
   standin.wants_virtual_ir = false;
   spec.robots.push_back(standin);

@@ -24,6 +24,7 @@ using testing::Json;
 using testing::JsonParser;
 
 using testing::TempLog;
+using testing::TempSyntheticLog;
 
 // Sends `request` verbatim over TCP (no client-side path normalisation) and
 // returns the whole response.

@@ -21,6 +21,7 @@ using testing::Json;
 using testing::JsonParser;
 
 using testing::TempLog;
+using testing::TempSyntheticLog;
 
 void PollAll(LogFollower& f) {
   bool more = true;
