@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -54,6 +55,17 @@ struct Robot {
   uint64_t frame = 0;
 };
 
+// What the command line sets besides the spec and the robots.
+struct FakeOptions {
+  std::string trial_hint;  // only commands of this trial (empty: any)
+  wire::AgentKind kind = wire::AgentKind::kSim;
+  std::string host = "fakehost";
+  std::string vendor;       // dds_vendor in the status
+  double odom_scale = 1.2;  // dead reckoning = truth x this, in the start frame
+  double die_after_s = 0;   // > 0: SIGKILL this many wall seconds after START
+  double speed = 100.0;     // sim clock / wall clock
+};
+
 // Position and segment index after `dist` metres along the path.
 Waypoint At(const std::vector<Waypoint>& path, double dist, size_t* segment) {
   for (size_t i = 0; i + 1 < path.size(); ++i) {
@@ -69,41 +81,17 @@ Waypoint At(const std::vector<Waypoint>& path, double dist, size_t* segment) {
   return path.back();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"gs_fake_agents: scripted agents for the ground station tests"};
-  common::DdsCliOptions dds;
-  std::string spec_path, robots_csv, trial_hint, kind = "sim", host = "fakehost";
-  double odom_scale = 1.2, die_after_s = 0;
-  app.add_option("--spec", spec_path)->required();
-  app.add_option("--robots", robots_csv)->required();
-  app.add_option("--trial", trial_hint);
-  std::string speed_arg;
-  app.add_option("--speed", speed_arg, "factor or 'max' (default: the spec's)");
-  app.add_option("--kind", kind)->check(CLI::IsMember({"sim", "real"}));
-  app.add_option("--host", host);
-  app.add_option("--odom-scale", odom_scale);
-  app.add_option("--die-after", die_after_s);
-  common::AddDdsCliOptions(app, dds);
-  CLI11_PARSE(app, argc, argv);
-  common::SetupLogging("gs_fake_agents", dds.log_level);
-  common::InstallStopSignals();
-
-  const spec::TrialSpec spec = spec::LoadTrialSpec(spec_path);
-  double speed = spec.sim.speed > 0 ? spec.sim.speed : 100.0;
-  if (!speed_arg.empty()) speed = speed_arg == "max" ? 100.0 : std::stod(speed_arg);
+// The spec's slots named in `robots_csv`, in that order, each with a
+// lawnmower path over band i of N: rows 6 cm apart, 4 cm from the walls.
+std::vector<Robot> RobotsOf(const spec::TrialSpec& spec, const std::string& robots_csv) {
   std::vector<Robot> robots;
-  {
-    std::stringstream ss(robots_csv);
-    std::string id;
-    while (std::getline(ss, id, ',')) {
-      for (const spec::RobotSlot& slot : spec.robots) {
-        if (slot.id == id) robots.push_back({slot.id, slot.mocap_subject, {}, slot.start_pose.yaw_rad});
-      }
+  std::stringstream ss(robots_csv);
+  std::string id;
+  while (std::getline(ss, id, ',')) {
+    for (const spec::RobotSlot& slot : spec.robots) {
+      if (slot.id == id) robots.push_back({slot.id, slot.mocap_subject, {}, slot.start_pose.yaw_rad});
     }
   }
-  // Lawnmower over band i of N, rows 6 cm apart, 4 cm from the walls.
   const double x0 = spec.arena.x_min_m + 0.04, x1 = spec.arena.x_max_m - 0.04;
   for (size_t i = 0; i < robots.size(); ++i) {
     const double band = (spec.arena.y_max_m - spec.arena.y_min_m) / static_cast<double>(robots.size());
@@ -116,105 +104,131 @@ int main(int argc, char** argv) {
       right = !right;
     }
   }
+  return robots;
+}
 
-  auto participant = dds::Participant::Create(common::MakeParticipantOptions(dds, "gs_fake_agents"));
-  dds::Writer<wire::AgentStatus> status(*participant);
-  dds::Writer<wire::Telemetry> telemetry(*participant);
-  dds::Writer<wire::RobotEvent> events(*participant);
-  dds::Writer<wire::MocapPose> mocap(*participant);
+// The robots of one process on the wire: the agent protocol, and while
+// RUNNING every sample due on the sim clock.
+class FakeAgents {
+ public:
+  FakeAgents(const spec::TrialSpec& spec, std::vector<Robot> robots, const FakeOptions& options,
+             dds::Participant& participant)
+      : spec_(spec),
+        robots_(std::move(robots)),
+        options_(options),
+        status_(participant),
+        telemetry_(participant),
+        events_(participant),
+        mocap_(participant),
+        trial_(participant, Callbacks()),
+        mocap_period_ns_(static_cast<int64_t>(1e9 / spec.mocap.rate_hz)),
+        telemetry_period_ns_(static_cast<int64_t>(1e9 / spec.sim.telemetry_rate_hz)) {}
 
-  std::mutex m;
-  wire::TrialCommand current;
-  bool have_command = false;
-  uint32_t last_seq = 0;
-  dds::ReaderCallbacks<wire::TrialCommand> cb;
-  cb.on_sample = [&](const wire::TrialCommand& c, const dds::SampleInfo&) {
-    std::lock_guard<std::mutex> lock(m);
-    if (!trial_hint.empty() && c.trial_id != trial_hint) return;
-    if (have_command && c.trial_id == current.trial_id && c.seq <= last_seq) return;
-    current = c;
-    last_seq = c.seq;
-    have_command = true;
-  };
-  dds::Reader<wire::TrialCommand> trial(*participant, cb);
+  // Until a stop signal; a running trial then ends with TRIAL_STOP and FINISHED.
+  void Run() {
+    PublishStatus(wire::AgentState::kIdle, 0);
+    while (!common::WaitForStop(std::chrono::milliseconds(5))) {
+      if (const std::optional<wire::TrialCommand> c = TakeCommand()) OnCommand(*c);
+      if (state_ != wire::AgentState::kRunning) continue;
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+      if (options_.die_after_s > 0 && wall_s > options_.die_after_s) ::raise(SIGKILL);  // no clean-up, like a crash
+      const int64_t now_ns = static_cast<int64_t>(wall_s * options_.speed * 1e9);
+      PublishMocapUntil(now_ns);
+      PublishTelemetryUntil(now_ns);
+      if (spec_.stop.duration_s > 0 && static_cast<double>(now_ns) * 1e-9 >= spec_.stop.duration_s) {
+        PublishTrialEvent(wire::EventKind::kTrialStop, now_ns);
+        state_ = wire::AgentState::kFinished;
+        PublishStatus(state_, now_ns);
+      }
+    }
+    if (state_ == wire::AgentState::kRunning) {
+      PublishTrialEvent(wire::EventKind::kTrialStop, 0);
+      PublishStatus(wire::AgentState::kFinished, 0);
+    }
+  }
 
-  auto publish_status = [&](wire::AgentState state, const std::string& trial_id, int64_t t_ns) {
-    for (const Robot& r : robots) {
+ private:
+  // The newest command, kept by the reader's thread (older and repeated ones dropped).
+  dds::ReaderCallbacks<wire::TrialCommand> Callbacks() {
+    dds::ReaderCallbacks<wire::TrialCommand> cb;
+    cb.on_sample = [this](const wire::TrialCommand& c, const dds::SampleInfo&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!options_.trial_hint.empty() && c.trial_id != options_.trial_hint) return;
+      if (have_command_ && c.trial_id == current_.trial_id && c.seq <= last_seq_) return;
+      current_ = c;
+      last_seq_ = c.seq;
+      have_command_ = true;
+    };
+    return cb;
+  }
+
+  std::optional<wire::TrialCommand> TakeCommand() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_command_) return std::nullopt;
+    have_command_ = false;
+    return current_;
+  }
+
+  // PREPARE -> READY, START -> RUNNING, STOP / ABORT -> FINISHED, for
+  // commands naming one of this process's robots.
+  void OnCommand(const wire::TrialCommand& c) {
+    bool ours = false;
+    for (const Robot& r : robots_) {
+      for (const std::string& id : c.robot_ids) ours = ours || id == r.id;
+    }
+    if (ours && c.action == wire::TrialAction::kPrepare) {
+      state_ = wire::AgentState::kReady;
+      trial_id_ = c.trial_id;
+      PublishStatus(state_, 0);
+    } else if (ours && c.action == wire::TrialAction::kStart) {
+      state_ = wire::AgentState::kRunning;
+      trial_id_ = c.trial_id;
+      wall_start_ = std::chrono::steady_clock::now();
+      last_mocap_ns_ = last_telemetry_ns_ = -1;
+      for (Robot& r : robots_) r.event_seq = 0;
+      PublishStatus(state_, 0);
+      PublishTrialEvent(wire::EventKind::kTrialStart, 0);
+    } else if (ours && (c.action == wire::TrialAction::kStop || c.action == wire::TrialAction::kAbort) &&
+               c.trial_id == trial_id_) {
+      if (state_ == wire::AgentState::kRunning) PublishTrialEvent(wire::EventKind::kTrialStop, 0);
+      state_ = wire::AgentState::kFinished;
+      PublishStatus(state_, 0);
+    }
+  }
+
+  void PublishStatus(wire::AgentState state, int64_t t_ns) {
+    for (const Robot& r : robots_) {
       wire::AgentStatus s;
       s.robot_id = r.id;
-      s.kind = kind == "sim" ? wire::AgentKind::kSim : wire::AgentKind::kReal;
+      s.kind = options_.kind;
       s.state = state;
-      s.trial_id = trial_id;
-      s.dds_vendor = dds.dds;
+      s.trial_id = trial_id_;
+      s.dds_vendor = options_.vendor;
       s.mocap_subject = r.subject;
-      s.host = host;
+      s.host = options_.host;
       s.instance_id = common::ProcessInstanceId();
       s.t_ns = t_ns;
-      status.Write(s);
+      status_.Write(s);
     }
-  };
-  publish_status(wire::AgentState::kIdle, "", 0);
+  }
+
   // TRIAL_START / TRIAL_STOP of every robot (the recorder drains to the stops).
-  auto publish_trial_event = [&](wire::EventKind kind, const std::string& trial_id, int64_t t_ns) {
-    for (Robot& r : robots) {
+  void PublishTrialEvent(wire::EventKind kind, int64_t t_ns) {
+    for (Robot& r : robots_) {
       wire::RobotEvent e;
       e.robot_id = r.id;
-      e.trial_id = trial_id;
+      e.trial_id = trial_id_;
       e.seq = r.event_seq++;
       e.t_ns = t_ns;
       e.kind = kind;
-      events.Write(e);
+      events_.Write(e);
     }
-  };
+  }
 
-  wire::AgentState state = wire::AgentState::kIdle;
-  std::string trial_id;
-  auto wall_start = std::chrono::steady_clock::now();
-  int64_t last_mocap_ns = -1, last_telemetry_ns = -1;
-  const int64_t mocap_period_ns = static_cast<int64_t>(1e9 / spec.mocap.rate_hz);
-  const int64_t telemetry_period_ns = static_cast<int64_t>(1e9 / spec.sim.telemetry_rate_hz);
-  while (!common::WaitForStop(std::chrono::milliseconds(5))) {
-    wire::TrialCommand c;
-    bool fresh = false;
-    {
-      std::lock_guard<std::mutex> lock(m);
-      if (have_command) {
-        c = current;
-        fresh = true;
-        have_command = false;
-      }
-    }
-    if (fresh) {
-      bool ours = false;
-      for (const Robot& r : robots) {
-        for (const std::string& id : c.robot_ids) ours = ours || id == r.id;
-      }
-      if (ours && c.action == wire::TrialAction::kPrepare) {
-        state = wire::AgentState::kReady;
-        trial_id = c.trial_id;
-        publish_status(state, trial_id, 0);
-      } else if (ours && c.action == wire::TrialAction::kStart) {
-        state = wire::AgentState::kRunning;
-        trial_id = c.trial_id;
-        wall_start = std::chrono::steady_clock::now();
-        last_mocap_ns = last_telemetry_ns = -1;
-        for (Robot& r : robots) r.event_seq = 0;
-        publish_status(state, trial_id, 0);
-        publish_trial_event(wire::EventKind::kTrialStart, trial_id, 0);
-      } else if (ours && (c.action == wire::TrialAction::kStop || c.action == wire::TrialAction::kAbort) &&
-                 c.trial_id == trial_id) {
-        if (state == wire::AgentState::kRunning) publish_trial_event(wire::EventKind::kTrialStop, trial_id, 0);
-        state = wire::AgentState::kFinished;
-        publish_status(state, trial_id, 0);
-      }
-    }
-    if (state != wire::AgentState::kRunning) continue;
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    if (die_after_s > 0 && wall_s > die_after_s) ::raise(SIGKILL);  // no clean-up, like a crash
-    const int64_t now_ns = static_cast<int64_t>(wall_s * speed * 1e9);
-    // Every sample time due since the last tick, in order.
-    for (int64_t t = last_mocap_ns < 0 ? 0 : last_mocap_ns + mocap_period_ns; t <= now_ns; t += mocap_period_ns) {
-      for (Robot& r : robots) {
+  // Every mocap frame due since the last one, up to `now_ns` (sim clock), in order.
+  void PublishMocapUntil(int64_t now_ns) {
+    for (int64_t t = last_mocap_ns_ < 0 ? 0 : last_mocap_ns_ + mocap_period_ns_; t <= now_ns; t += mocap_period_ns_) {
+      for (Robot& r : robots_) {
         size_t segment = 0;
         const Waypoint p = At(r.path, 0.1 * static_cast<double>(t) * 1e-9, &segment);
         wire::MocapPose pose;
@@ -224,53 +238,107 @@ int main(int argc, char** argv) {
         pose.x_m = p.x;
         pose.y_m = p.y;
         pose.z_m = 0.02;
-        mocap.Write(pose);
+        mocap_.Write(pose);
       }
-      last_mocap_ns = t;
+      last_mocap_ns_ = t;
     }
-    for (int64_t t = last_telemetry_ns < 0 ? 0 : last_telemetry_ns + telemetry_period_ns; t <= now_ns;
-         t += telemetry_period_ns) {
-      for (Robot& r : robots) {
+  }
+
+  // Every telemetry sample due since the last one, with a boundary event at each row end.
+  void PublishTelemetryUntil(int64_t now_ns) {
+    for (int64_t t = last_telemetry_ns_ < 0 ? 0 : last_telemetry_ns_ + telemetry_period_ns_; t <= now_ns;
+         t += telemetry_period_ns_) {
+      for (Robot& r : robots_) {
         size_t segment = 0;
         const Waypoint p = At(r.path, 0.1 * static_cast<double>(t) * 1e-9, &segment);
         // Odom frame: start-relative, rotated by -yaw0, scaled.
         const double dx = p.x - r.path.front().x, dy = p.y - r.path.front().y;
         const double c0 = std::cos(-r.yaw0), s0 = std::sin(-r.yaw0);
+        const double scale = options_.odom_scale;
         wire::Telemetry tm;
         tm.robot_id = r.id;
-        tm.trial_id = trial_id;
+        tm.trial_id = trial_id_;
         tm.seq = r.telemetry_seq++;
         tm.t_ns = t;
-        tm.pose = {odom_scale * (c0 * dx - s0 * dy), odom_scale * (s0 * dx + c0 * dy), 0.0};
+        tm.pose = {scale * (c0 * dx - s0 * dy), scale * (s0 * dx + c0 * dy), 0.0};
         tm.fsm_state = segment < r.path.size() ? wire::FsmState::kMoving : wire::FsmState::kChooseAngle;
         tm.tick = static_cast<uint64_t>(t / 10'000'000);
-        telemetry.Write(tm);
-        const size_t rows = (segment + 1) / 2;
-        while (r.rows_done < rows && r.rows_done < r.path.size() / 2) {
-          wire::RobotEvent e;
-          e.robot_id = r.id;
-          e.trial_id = trial_id;
-          e.seq = r.event_seq++;
-          e.t_ns = t;
-          e.kind = wire::EventKind::kObstacleConfirmed;
-          e.pose = tm.pose;
-          e.obstacle_kind = wire::ObstacleKind::kBoundary;
-          e.sensor = 0;
-          events.Write(e);
-          ++r.rows_done;
-        }
+        telemetry_.Write(tm);
+        PublishRowEnds(r, (segment + 1) / 2, tm);
       }
-      last_telemetry_ns = t;
-    }
-    if (spec.stop.duration_s > 0 && static_cast<double>(now_ns) * 1e-9 >= spec.stop.duration_s) {
-      publish_trial_event(wire::EventKind::kTrialStop, trial_id, now_ns);
-      state = wire::AgentState::kFinished;
-      publish_status(state, trial_id, now_ns);
+      last_telemetry_ns_ = t;
     }
   }
-  if (state == wire::AgentState::kRunning) {
-    publish_trial_event(wire::EventKind::kTrialStop, trial_id, 0);
-    publish_status(wire::AgentState::kFinished, trial_id, 0);
+
+  // A boundary OBSTACLE_CONFIRMED for each row finished (`rows` so far) not yet reported.
+  void PublishRowEnds(Robot& r, size_t rows, const wire::Telemetry& tm) {
+    while (r.rows_done < rows && r.rows_done < r.path.size() / 2) {
+      wire::RobotEvent e;
+      e.robot_id = r.id;
+      e.trial_id = trial_id_;
+      e.seq = r.event_seq++;
+      e.t_ns = tm.t_ns;
+      e.kind = wire::EventKind::kObstacleConfirmed;
+      e.pose = tm.pose;
+      e.obstacle_kind = wire::ObstacleKind::kBoundary;
+      e.sensor = 0;
+      events_.Write(e);
+      ++r.rows_done;
+    }
   }
+
+  const spec::TrialSpec& spec_;
+  std::vector<Robot> robots_;
+  const FakeOptions options_;
+  dds::Writer<wire::AgentStatus> status_;
+  dds::Writer<wire::Telemetry> telemetry_;
+  dds::Writer<wire::RobotEvent> events_;
+  dds::Writer<wire::MocapPose> mocap_;
+
+  // Written by the reader's thread (Callbacks), taken by TakeCommand.
+  std::mutex mutex_;
+  wire::TrialCommand current_;
+  bool have_command_ = false;
+  uint32_t last_seq_ = 0;
+  dds::Reader<wire::TrialCommand> trial_;  // after what its callback uses: destroyed first
+
+  // The agents' state, on the Run thread.
+  wire::AgentState state_ = wire::AgentState::kIdle;
+  std::string trial_id_;
+  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  int64_t last_mocap_ns_ = -1;      // sim clock of the last sample written
+  int64_t last_telemetry_ns_ = -1;
+  const int64_t mocap_period_ns_;
+  const int64_t telemetry_period_ns_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gs_fake_agents: scripted agents for the ground station tests"};
+  common::DdsCliOptions dds;
+  FakeOptions options;
+  std::string spec_path, robots_csv, kind = "sim";
+  app.add_option("--spec", spec_path)->required();
+  app.add_option("--robots", robots_csv)->required();
+  app.add_option("--trial", options.trial_hint);
+  std::string speed_arg;
+  app.add_option("--speed", speed_arg, "factor or 'max' (default: the spec's)");
+  app.add_option("--kind", kind)->check(CLI::IsMember({"sim", "real"}));
+  app.add_option("--host", options.host);
+  app.add_option("--odom-scale", options.odom_scale);
+  app.add_option("--die-after", options.die_after_s);
+  common::AddDdsCliOptions(app, dds);
+  CLI11_PARSE(app, argc, argv);
+  common::SetupLogging("gs_fake_agents", dds.log_level);
+  common::InstallStopSignals();
+
+  const spec::TrialSpec spec = spec::LoadTrialSpec(spec_path);
+  options.speed = spec.sim.speed > 0 ? spec.sim.speed : 100.0;
+  if (!speed_arg.empty()) options.speed = speed_arg == "max" ? 100.0 : std::stod(speed_arg);
+  options.kind = kind == "sim" ? wire::AgentKind::kSim : wire::AgentKind::kReal;
+  options.vendor = dds.dds;
+  auto participant = dds::Participant::Create(common::MakeParticipantOptions(dds, "gs_fake_agents"));
+  FakeAgents(spec, RobotsOf(spec, robots_csv), options, *participant).Run();
   return 0;
 }
