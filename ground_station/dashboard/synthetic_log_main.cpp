@@ -15,6 +15,8 @@
 //   quit        close the log and exit          -> "ok quit"
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -62,83 +64,101 @@ double ReadCommands(const std::function<void(const std::string&)>& marker, const
   return -1.0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the command line asks for.
+struct TestLogArgs {
   std::string path, source = "sim", trial_id;
   int robots = 5;
   double duration_s = 60.0, upto_s = -1.0, mocap_hz = 100.0, telemetry_hz = 20.0;
   uint64_t seed = 1;
   bool stop = false, interactive = false;
-  CLI::App app("dashboard_testlog: write a swarm trial log (recorder library) from the simulator or synthetic walks");
-  app.add_option("--out", path, "log file to create")->required();
-  app.add_option("--source", source, "sim | synthetic")->check(CLI::IsMember({"sim", "synthetic"}));
-  app.add_option("--trial-id", trial_id, "trial id (default: the source's name)");
-  app.add_option("--robots", robots, "number of robots")->check(CLI::Range(1, 500));
-  app.add_option("--duration-s", duration_s, "trial length, s")->check(CLI::Range(1.0, 36000.0));
-  app.add_option("--mocap-hz", mocap_hz, "synthetic: truth rate, Hz")->check(CLI::Range(1.0, 1000.0));
-  app.add_option("--telemetry-hz", telemetry_hz, "synthetic: telemetry rate, Hz")->check(CLI::Range(1.0, 1000.0));
-  app.add_option("--seed", seed, "random seed");
-  app.add_option("--upto-s", upto_s, "write the trial only up to this time first (default: all of it)");
-  app.add_flag("--stop", stop, "mark the trial stopped once written");
-  app.add_flag("--interactive", interactive, "then take commands on stdin (see the source)");
-  CLI11_PARSE(app, argc, argv);
-  if (trial_id.empty()) trial_id = source;
-  const double first_s = upto_s >= 0.0 ? std::min(upto_s, duration_s) : duration_s;
+};
+
+void SayReady(const std::string& path, double t_s, int64_t rows) {
   char ready[256];
-  try {
-    if (source == "synthetic") {
-      swarm::dashboard::SyntheticLogOptions o{.path = path, .trial_id = trial_id};
-      o.trial.robots = robots;
-      o.trial.duration_s = duration_s;
-      o.trial.mocap_hz = mocap_hz;
-      o.trial.telemetry_hz = telemetry_hz;
-      o.trial.seed = seed;
-      swarm::dashboard::SyntheticLog log(o);
-      log.AdvanceTo(first_s);
-      if (stop) log.Stop();
-      std::snprintf(ready, sizeof(ready), "ready %s t_s=%.3f rows=%lld", path.c_str(), log.t_written_s(),
-                    static_cast<long long>(log.rows_written()));
-      Say(ready);
-      while (interactive) {
-        const double s = ReadCommands([&](const std::string& m) { log.AppendMarkerEvent(m); }, [&] { log.Stop(); });
-        if (s < 0.0) break;
-        log.AdvanceTo(log.t_written_s() + s);
-        std::snprintf(ready, sizeof(ready), "ok advance %.3f", log.t_written_s());
-        Say(ready);
-      }
-      log.Close();
+  std::snprintf(ready, sizeof(ready), "ready %s t_s=%.3f rows=%lld", path.c_str(), t_s, static_cast<long long>(rows));
+  Say(ready);
+}
+
+void SayAdvanced(double t_s) {
+  char line[64];
+  std::snprintf(line, sizeof(line), "ok advance %.3f", t_s);
+  Say(line);
+}
+
+// The synthetic walks: written up to `first_s`, then as the commands say.
+void WriteSynthetic(const TestLogArgs& a, double first_s) {
+  swarm::dashboard::SyntheticLogOptions o{.path = a.path, .trial_id = a.trial_id};
+  o.trial.robots = a.robots;
+  o.trial.duration_s = a.duration_s;
+  o.trial.mocap_hz = a.mocap_hz;
+  o.trial.telemetry_hz = a.telemetry_hz;
+  o.trial.seed = a.seed;
+  swarm::dashboard::SyntheticLog log(o);
+  log.AdvanceTo(first_s);
+  if (a.stop) log.Stop();
+  SayReady(a.path, log.t_written_s(), log.rows_written());
+  while (a.interactive) {
+    const double s = ReadCommands([&](const std::string& m) { log.AppendMarkerEvent(m); }, [&] { log.Stop(); });
+    if (s < 0.0) break;
+    log.AdvanceTo(log.t_written_s() + s);
+    SayAdvanced(log.t_written_s());
+  }
+  log.Close();
+}
+
+// The batch simulator: paused at `first_s`, then as the commands say.
+void WriteSim(const TestLogArgs& a, double first_s) {
+  swarm::dashboard::SimLog log({.path = a.path, .trial_id = a.trial_id, .robots = a.robots,
+                                .duration_s = a.duration_s, .seed = a.seed});
+  double pause_at_s = first_s;
+  bool announced = false;
+  log.Run([&](double t_s) {
+    if (t_s + 1e-9 < pause_at_s) return false;
+    log.Flush();
+    if (!announced) {
+      announced = true;
+      if (a.stop && !a.interactive) log.Stop();
+      SayReady(a.path, t_s, log.rows_written());
     } else {
-      swarm::dashboard::SimLog log({.path = path, .trial_id = trial_id, .robots = robots, .duration_s = duration_s,
-                                    .seed = seed});
-      double pause_at_s = first_s;
-      bool announced = false;
-      log.Run([&](double t_s) {
-        if (t_s + 1e-9 < pause_at_s) return false;
-        log.Flush();
-        if (!announced) {
-          announced = true;
-          if (stop && !interactive) log.Stop();
-          std::snprintf(ready, sizeof(ready), "ready %s t_s=%.3f rows=%lld", path.c_str(), t_s,
-                        static_cast<long long>(log.rows_written()));
-          Say(ready);
-        } else {
-          std::snprintf(ready, sizeof(ready), "ok advance %.3f", t_s);
-          Say(ready);
-        }
-        if (!interactive) return true;
-        const double s = ReadCommands([&](const std::string& m) { log.AppendMarkerEvent(m); }, [&] { log.Stop(); });
-        if (s < 0.0) return true;
-        pause_at_s = t_s + s;
-        return false;
-      });
-      if (!announced) {  // the whole duration ran before the pause time
-        if (stop) log.Stop();
-        std::snprintf(ready, sizeof(ready), "ready %s t_s=%.3f rows=%lld", path.c_str(), log.t_s(),
-                      static_cast<long long>(log.rows_written()));
-        Say(ready);
-      }
-      log.Close();
+      SayAdvanced(t_s);
+    }
+    if (!a.interactive) return true;
+    const double s = ReadCommands([&](const std::string& m) { log.AppendMarkerEvent(m); }, [&] { log.Stop(); });
+    if (s < 0.0) return true;
+    pause_at_s = t_s + s;
+    return false;
+  });
+  if (!announced) {  // the whole duration ran before the pause time
+    if (a.stop) log.Stop();
+    SayReady(a.path, log.t_s(), log.rows_written());
+  }
+  log.Close();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  TestLogArgs a;
+  CLI::App app("dashboard_testlog: write a swarm trial log (recorder library) from the simulator or synthetic walks");
+  app.add_option("--out", a.path, "log file to create")->required();
+  app.add_option("--source", a.source, "sim | synthetic")->check(CLI::IsMember({"sim", "synthetic"}));
+  app.add_option("--trial-id", a.trial_id, "trial id (default: the source's name)");
+  app.add_option("--robots", a.robots, "number of robots")->check(CLI::Range(1, 500));
+  app.add_option("--duration-s", a.duration_s, "trial length, s")->check(CLI::Range(1.0, 36000.0));
+  app.add_option("--mocap-hz", a.mocap_hz, "synthetic: truth rate, Hz")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--telemetry-hz", a.telemetry_hz, "synthetic: telemetry rate, Hz")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--seed", a.seed, "random seed");
+  app.add_option("--upto-s", a.upto_s, "write the trial only up to this time first (default: all of it)");
+  app.add_flag("--stop", a.stop, "mark the trial stopped once written");
+  app.add_flag("--interactive", a.interactive, "then take commands on stdin (see the source)");
+  CLI11_PARSE(app, argc, argv);
+  if (a.trial_id.empty()) a.trial_id = a.source;
+  const double first_s = a.upto_s >= 0.0 ? std::min(a.upto_s, a.duration_s) : a.duration_s;
+  try {
+    if (a.source == "synthetic") {
+      WriteSynthetic(a, first_s);
+    } else {
+      WriteSim(a, first_s);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dashboard_testlog: %s\n", e.what());
