@@ -22,8 +22,6 @@ namespace {
 
 using testing::Json;
 using testing::JsonParser;
-
-using testing::TempLog;
 using testing::TempSyntheticLog;
 
 // Sends `request` verbatim over TCP (no client-side path normalisation) and
@@ -187,7 +185,7 @@ TEST_F(DashboardServerTest, IsReadOnly) {
 
 TEST(DashboardServer, StartFailsClearly) {
   DashboardOptions options;
-  options.log_path = TempLog("server_does_not_exist");
+  options.log_path = testing::TempLog("server_does_not_exist");
   options.port = 0;
   std::string error;
   EXPECT_EQ(DashboardServer::Start(options, &error), nullptr);

@@ -48,11 +48,10 @@ struct Robot {
   std::string id;
   std::string subject;
   std::vector<Waypoint> path;  // truth, mocap frame
-  double yaw0 = 0;
-  uint32_t telemetry_seq = 0;
-  uint32_t event_seq = 0;
-  size_t rows_done = 0;
-  uint64_t frame = 0;
+  double yaw0 = 0;             // start heading, rad (the odom frame's x axis)
+  uint32_t telemetry_seq = 0, event_seq = 0;
+  size_t rows_done = 0;  // lawnmower rows whose end was reported
+  uint64_t frame = 0;    // the last mocap frame number written
 };
 
 // What the command line sets besides the spec and the robots.
@@ -198,17 +197,9 @@ class FakeAgents {
 
   void PublishStatus(wire::AgentState state, int64_t t_ns) {
     for (const Robot& r : robots_) {
-      wire::AgentStatus s;
-      s.robot_id = r.id;
-      s.kind = options_.kind;
-      s.state = state;
-      s.trial_id = trial_id_;
-      s.dds_vendor = options_.vendor;
-      s.mocap_subject = r.subject;
-      s.host = options_.host;
-      s.instance_id = common::ProcessInstanceId();
-      s.t_ns = t_ns;
-      status_.Write(s);
+      status_.Write({.robot_id = r.id, .kind = options_.kind, .state = state, .trial_id = trial_id_,
+                     .dds_vendor = options_.vendor, .mocap_subject = r.subject, .host = options_.host,
+                     .instance_id = common::ProcessInstanceId(), .t_ns = t_ns});
     }
   }
 
