@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/angles.h"
 #include "robot_agent/controller/controller.h"
 
 namespace swarm::sim {
@@ -47,7 +48,6 @@ uint64_t TicksPerSample(double rate_hz, const std::string& field) {
 }
 
 Arena BuildArena(const ArenaSpec& spec) {
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   std::vector<Polygon> obstacles(spec.obstacles.begin(), spec.obstacles.end());
   switch (spec.kind) {
     case ArenaSpec::Kind::kRectangle: {
@@ -58,17 +58,19 @@ Arena BuildArena(const ArenaSpec& spec) {
     }
     case ArenaSpec::Kind::kDeadEnd: {
       if (spec.dead_end == ArenaSpec::DeadEnd::kCorner) {
-        if (!(spec.theta_deg >= 0.0 && spec.theta_deg < 90.0)) Fail("arena.theta_deg", spec.theta_deg, "must be in [0, 90)");
+        if (!(spec.theta_rad >= 0.0 && spec.theta_rad < kPi / 2.0)) {
+          Fail("arena.theta_deg", RadToDeg(spec.theta_rad), "must be in [0, 90)");
+        }
         Positive("arena.wall_length_m", spec.wall_length_m);
         Positive("arena.back_m", spec.back_m);
-        const Arena de = Arena::DeadEndCorner(spec.theta_deg * kDeg, spec.wall_length_m, spec.back_m);
+        const Arena de = Arena::DeadEndCorner(spec.theta_rad, spec.wall_length_m, spec.back_m);
         return Arena(de.outer(), std::move(obstacles), "arena");
       }
-      if (!(spec.theta_deg >= 0.0 && spec.theta_deg < 180.0)) Fail("arena.theta_deg", spec.theta_deg, "must be in [0, 180)");
+      if (!(spec.theta_rad >= 0.0 && spec.theta_rad < kPi)) Fail("arena.theta_deg", RadToDeg(spec.theta_rad), "must be in [0, 180)");
       Positive("arena.mouth_width_m", spec.mouth_width_m);
       Positive("arena.depth_m", spec.depth_m);
       Positive("arena.entry_length_m", spec.entry_length_m);
-      const Arena de = Arena::DeadEnd(spec.theta_deg * kDeg, spec.mouth_width_m, spec.depth_m, spec.entry_length_m);
+      const Arena de = Arena::DeadEnd(spec.theta_rad, spec.mouth_width_m, spec.depth_m, spec.entry_length_m);
       return Arena(de.outer(), std::move(obstacles), "arena");
     }
     case ArenaSpec::Kind::kPolygon:

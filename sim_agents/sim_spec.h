@@ -35,7 +35,10 @@ struct ArenaSpec {
   // shape); kWedge, Arena::DeadEnd (a wedge of full angle theta behind a corridor).
   enum class DeadEnd { kCorner, kWedge };
   DeadEnd dead_end = DeadEnd::kCorner;
-  double theta_deg = 0.0;
+  // kCorner: each wall's tilt from the flat end wall; kWedge: the full angle
+  // between the walls. Radians, as everywhere below the spec (whose key is
+  // arena.theta_deg, or theta_rad).
+  double theta_rad = 0.0;
   double wall_length_m = 1.0;  // kCorner
   double back_m = 0.5;         // kCorner
   // kWedge:

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/angles.h"
 #include "common/test_util.h"
 #include "sim_agents/test_util.h"
 
@@ -61,7 +62,7 @@ TEST(SimSpec, ErrorsNameTheField) {
   expect(s, "ControllerParams.rho");
   s = Good();
   s.arena.kind = ArenaSpec::Kind::kDeadEnd;
-  s.arena.theta_deg = 200;
+  s.arena.theta_rad = DegToRad(200.0);
   expect(s, "arena.theta_deg = 200");
   s = Good();
   s.robots.clear();

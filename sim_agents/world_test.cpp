@@ -153,7 +153,7 @@ TEST(World, ThesisIrConeAgainstAWallAndInACorner) {
   // robot on the axis facing it with its body 3 cm from each wall.
   SimSpec corner = spec;
   corner.arena.kind = ArenaSpec::Kind::kDeadEnd;
-  corner.arena.theta_deg = 60.0;
+  corner.arena.theta_rad = 60.0 * kPi / 180.0;
   const double gap = 0.03, r = corner.robot_radius_m;
   const double D = (gap + r) / std::sin(30.0 * kPi / 180.0);  // centre to vertex
   corner.robots.push_back(testing::Robot("a", -D, 0.0, 0.0));

@@ -20,7 +20,7 @@ sim::ArenaSpec ToSimArena(const Arena& arena) {
     case ArenaShape::kDeadEnd:
       out.kind = sim::ArenaSpec::Kind::kDeadEnd;
       out.dead_end = arena.dead_end_wedge ? sim::ArenaSpec::DeadEnd::kWedge : sim::ArenaSpec::DeadEnd::kCorner;
-      out.theta_deg = arena.theta_rad * 180.0 / M_PI;
+      out.theta_rad = arena.theta_rad;
       out.wall_length_m = arena.wall_length_m;
       out.back_m = arena.back_m;
       out.mouth_width_m = arena.mouth_width_m;
