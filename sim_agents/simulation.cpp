@@ -121,18 +121,18 @@ void Simulation::HandleCommand(const wire::TrialCommand& command) {
 }
 
 wire::MocapPose Simulation::TruthPose(size_t i, uint64_t frame) const {
-  const wire::Pose2D p = world_->pose(i);
+  const wire::Pose2D pose_W = world_->pose(i);
   wire::MocapPose m;
   m.subject = Subject(spec_.robots[i]);
   m.frame = frame;
   m.t_ns = t0_ns_ + static_cast<int64_t>(frame * mocap_period_ticks_) * kTickNs;
-  m.x_m = p.x_m;
-  m.y_m = p.y_m;
+  m.x_m = pose_W.x_m;
+  m.y_m = pose_W.y_m;
   m.z_m = 0.0;
   m.qx = 0.0;
   m.qy = 0.0;
-  m.qz = std::sin(0.5 * p.yaw_rad);
-  m.qw = std::cos(0.5 * p.yaw_rad);
+  m.qz = std::sin(0.5 * pose_W.yaw_rad);
+  m.qw = std::cos(0.5 * pose_W.yaw_rad);
   return m;
 }
 

@@ -15,12 +15,12 @@ void LiveMonitor::Start(int64_t start_recv_ns) {
   start_recv_ns_ = start_recv_ns;
 }
 
-void LiveMonitor::OnTruth(const wire::MocapPose& pose, int64_t recv_ns) {
+void LiveMonitor::OnTruth(const wire::MocapPose& truth_W, int64_t recv_ns) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (start_recv_ns_ < 0 || pose.occluded || subject_to_robot_.count(pose.subject) == 0) return;
+  if (start_recv_ns_ < 0 || truth_W.occluded || subject_to_robot_.count(truth_W.subject) == 0) return;
   if (recv_ns < start_recv_ns_) return;
-  const int64_t t_ns = shared_ ? pose.t_ns : recv_ns - start_recv_ns_;
-  grid_->Add(pose.subject, t_ns, pose.x_m, pose.y_m);
+  const int64_t t_ns = shared_ ? truth_W.t_ns : recv_ns - start_recv_ns_;
+  grid_->Add(truth_W.subject, t_ns, truth_W.x_m, truth_W.y_m);
   if (shared_) trial_time_ns_ = std::max(trial_time_ns_, t_ns);
 }
 

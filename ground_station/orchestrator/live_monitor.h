@@ -30,7 +30,7 @@ class LiveMonitor {
   // Recorder clock of START; samples before it are ignored (pre-trial motion).
   void Start(int64_t start_recv_ns);
 
-  void OnTruth(const wire::MocapPose& pose, int64_t recv_ns);
+  void OnTruth(const wire::MocapPose& truth_W, int64_t recv_ns);  // mocap (world) frame
   void OnTelemetry(const wire::Telemetry& telemetry, int64_t recv_ns);
 
   double coverage() const;

@@ -22,8 +22,8 @@ std::string Detail(const StandInRequest& r, const sim::StandIn& s, int64_t t0_ns
   w.IntField("t_ns", t0_ns);
   w.Key("seed").String(std::to_string(s.seed));  // 64 bits: a string, as JSON numbers are doubles
   w.Key("pose_W").BeginArray().Number(s.pose_W.x_m).Number(s.pose_W.y_m).Number(s.pose_W.yaw_rad).EndArray();
-  const wire::Pose2D& p = s.controller.pose_odom;
-  w.Key("pose_odom").BeginArray().Number(p.x_m).Number(p.y_m).Number(p.yaw_rad).EndArray();
+  const wire::Pose2D& pose_odom = s.controller.pose_odom;
+  w.Key("pose_odom").BeginArray().Number(pose_odom.x_m).Number(pose_odom.y_m).Number(pose_odom.yaw_rad).EndArray();
   w.IntField("memory", static_cast<int64_t>(s.controller.memory.size()));
   w.EndObject();
   return w.Take();

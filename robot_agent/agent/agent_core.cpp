@@ -152,10 +152,10 @@ std::string AgentCore::TakeOver() {
   event_seq_ = t.next_event_seq;
   telemetry_seq_ = t.next_telemetry_seq;
   ticks_to_telemetry_ = 1;  // telemetry on the first tick, as at a fresh START
-  const wire::Pose2D p = controller_->pose_odom();
-  char pose[128];
-  std::snprintf(pose, sizeof pose, "[%.17g,%.17g,%.17g]", p.x_m, p.y_m, p.yaw_rad);
-  return std::string(" handover pose_odom=") + pose + " memory=" + MemoryJson(controller_->memory());
+  const wire::Pose2D pose_odom = controller_->pose_odom();
+  char text[128];
+  std::snprintf(text, sizeof text, "[%.17g,%.17g,%.17g]", pose_odom.x_m, pose_odom.y_m, pose_odom.yaw_rad);
+  return std::string(" handover pose_odom=") + text + " memory=" + MemoryJson(controller_->memory());
 }
 
 std::string MemoryJson(const std::vector<controller::MemoryPoint>& memory) {
