@@ -322,12 +322,8 @@ TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
   }
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(obs.WaitFor([&] { return obs.AllInState({"s1", "s2"}, wire::AgentState::kIdle); }));
-  wire::TrialCommand start;
-  start.trial_id = "exe_test";
-  start.action = wire::TrialAction::kStart;
-  start.seq = 1;
-  start.robot_ids = {"s1", "s2"};
-  start.seed = 3;
+  wire::TrialCommand start{.trial_id = "exe_test", .action = wire::TrialAction::kStart, .seq = 1,
+      .robot_ids = {"s1", "s2"}, .seed = 3};
   obs.trial.Write(start);
   EXPECT_TRUE(obs.WaitFor([&] {
     return obs.telemetry["s1"].size() > 20 && obs.telemetry["s2"].size() > 20 &&
@@ -368,12 +364,8 @@ TEST(DdsNode, ExecutableEndsWithin5sOfSigtermMidTrial) {
       {SIM_AGENTS_EXE, "--spec", path, "--domain", "66", "--speed", "max", "--log-level", "info"}, out);
   ASSERT_TRUE(obs.WaitFor([&] { return obs.AllInState({"t1", "t2", "t3"}, wire::AgentState::kIdle); }))
       << common::ReadWholeFile(out);
-  wire::TrialCommand start;
-  start.trial_id = "sigterm_test";
-  start.action = wire::TrialAction::kStart;
-  start.seq = 1;
-  start.robot_ids = {"t1", "t2", "t3"};
-  start.seed = 4;
+  wire::TrialCommand start{.trial_id = "sigterm_test", .action = wire::TrialAction::kStart, .seq = 1,
+      .robot_ids = {"t1", "t2", "t3"}, .seed = 4};
   obs.trial.Write(start);
   EXPECT_TRUE(obs.WaitFor([&] { return obs.telemetry["t1"].size() > 200; })) << common::ReadWholeFile(out);
   const auto t0 = std::chrono::steady_clock::now();

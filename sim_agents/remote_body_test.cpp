@@ -103,12 +103,8 @@ void ExpectRemoteBodyMoves(int domain, bool realtime) {
     return false;
   };
   ASSERT_TRUE(wait_for([&] { return status.count("local1") && status.count("remote1"); }));
-  wire::TrialCommand start;
-  start.trial_id = "remote_test";
-  start.action = wire::TrialAction::kStart;
-  start.seq = 1;
-  start.robot_ids = {"local1", "remote1"};
-  start.seed = 4;
+  wire::TrialCommand start{.trial_id = "remote_test", .action = wire::TrialAction::kStart, .seq = 1,
+      .robot_ids = {"local1", "remote1"}, .seed = 4};
   trial.Write(start);
   // 3 s of trial time (0.6 s at speed 5, 3 s in real time): the remote robot's body moves.
   const bool moved = wait_for([&] {

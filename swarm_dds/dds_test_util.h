@@ -82,58 +82,23 @@ inline wire::AgentStatus MakeAgentStatus(int i = 0) {
 }
 
 inline wire::Telemetry MakeTelemetry(int i = 0) {
-  wire::Telemetry s;
-  s.robot_id = "epuck-" + std::to_string(i % 5);
-  s.trial_id = "trial-t";
-  s.seq = 1000 + i;
-  s.t_ns = 123'456'789 + i;
-  s.pose = MakePose(i);
-  s.fsm_state = wire::FsmState::kRepelMove;
-  s.ir = {1, 2, 3, 4, 5, 6, 7, static_cast<uint16_t>(4000 + i % 10)};
-  s.wheel_left_m_s = 0.051;
-  s.wheel_right_m_s = -0.052;
-  s.memory_size = 11;
-  s.memory_robot = 4;
-  s.memory_boundary = 7;
-  s.odom_distance_m = 12.75;
-  s.overruns = 3;
-  s.tick = 98'765 + i;
-  return s;
+  return {.robot_id = "epuck-" + std::to_string(i % 5), .trial_id = "trial-t", .seq = static_cast<uint32_t>(1000 + i),
+          .t_ns = 123'456'789 + i, .pose = MakePose(i), .fsm_state = wire::FsmState::kRepelMove,
+          .ir = {1, 2, 3, 4, 5, 6, 7, static_cast<uint16_t>(4000 + i % 10)}, .wheel_left_m_s = 0.051,
+          .wheel_right_m_s = -0.052, .memory_size = 11, .memory_robot = 4, .memory_boundary = 7,
+          .odom_distance_m = 12.75, .overruns = 3, .tick = static_cast<uint64_t>(98'765 + i)};
 }
 
 inline wire::RobotEvent MakeRobotEvent(int i = 0) {
-  wire::RobotEvent s;
-  s.robot_id = "epuck-7";
-  s.trial_id = "trial-e";
-  s.seq = static_cast<uint32_t>(i);
-  s.t_ns = 777'000'000 + i;
-  s.kind = wire::EventKind::kRepelBanned;
-  s.pose = MakePose(i);
-  s.point_x_m = 0.33;
-  s.point_y_m = -0.44;
-  s.obstacle_kind = wire::ObstacleKind::kBoundary;
-  s.camera_class = wire::CameraClass::kNeither;
-  s.sensor = 6;
-  s.angle_rad = -1.23;
-  s.memory_size = 5;
-  s.detail = "event " + std::to_string(i);
-  return s;
+  return {.robot_id = "epuck-7", .trial_id = "trial-e", .seq = static_cast<uint32_t>(i), .t_ns = 777'000'000 + i,
+          .kind = wire::EventKind::kRepelBanned, .pose = MakePose(i), .point_x_m = 0.33, .point_y_m = -0.44,
+          .obstacle_kind = wire::ObstacleKind::kBoundary, .camera_class = wire::CameraClass::kNeither, .sensor = 6,
+          .angle_rad = -1.23, .memory_size = 5, .detail = "event " + std::to_string(i)};
 }
 
 inline wire::MocapPose MakeMocapPose(int i = 0) {
-  wire::MocapPose s;
-  s.subject = "epuck_marker_" + std::to_string(i);
-  s.frame = 123'456 + i;
-  s.t_ns = 9'000'000'000 + i;
-  s.x_m = 1.5;
-  s.y_m = -0.5;
-  s.z_m = 0.02;
-  s.qx = 0.1;
-  s.qy = 0.2;
-  s.qz = 0.3;
-  s.qw = 0.9;
-  s.occluded = true;
-  return s;
+  return {.subject = "epuck_marker_" + std::to_string(i), .frame = static_cast<uint64_t>(123'456 + i), .t_ns = 9'000'000'000 + i, .x_m = 1.5,
+          .y_m = -0.5, .z_m = 0.02, .qx = 0.1, .qy = 0.2, .qz = 0.3, .qw = 0.9, .occluded = true};
 }
 
 inline wire::VirtualProximity MakeVirtualProximity(int i = 0) {
@@ -145,25 +110,14 @@ inline wire::VirtualProximity MakeVirtualProximity(int i = 0) {
 }
 
 inline wire::BodySensors MakeBodySensors(int i = 0) {
-  wire::BodySensors s;
-  s.robot_id = "sim-" + std::to_string(i);
-  s.tick = 4242 + i;
-  s.t_ns = 42'420'000 + i;
-  s.ir = {900, 800, 700, 600, 500, 400, 300, 200};
-  s.camera_class = wire::CameraClass::kRobot;
-  s.steps_left = -1234;
-  s.steps_right = 5678;
-  return s;
+  return {.robot_id = "sim-" + std::to_string(i), .tick = static_cast<uint64_t>(4242 + i), .t_ns = 42'420'000 + i,
+          .ir = {900, 800, 700, 600, 500, 400, 300, 200}, .camera_class = wire::CameraClass::kRobot,
+          .steps_left = -1234, .steps_right = 5678};
 }
 
 inline wire::BodyCommand MakeBodyCommand(int i = 0) {
-  wire::BodyCommand s;
-  s.robot_id = "sim-" + std::to_string(i);
-  s.tick = 4243 + i;
-  s.wheel_left_m_s = 0.1;
-  s.wheel_right_m_s = -0.1;
-  s.camera_request = true;
-  return s;
+  return {.robot_id = "sim-" + std::to_string(i), .tick = static_cast<uint64_t>(4243 + i), .wheel_left_m_s = 0.1, .wheel_right_m_s = -0.1,
+          .camera_request = true};
 }
 
 // Calls `fn(sample)` once per wire type with its Make*(i) sample, so every
