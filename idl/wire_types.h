@@ -2,10 +2,11 @@
 //
 // Application code (robot_agent, sim_agents, ground_station, vicon_bridge)
 // uses only these; each DDS backend converts them to and from its vendor's
-// generated types. Field names, units and frames are exactly the IDL's: see
-// idl/swarm.idl for the documentation of every field. The round-trip tests in
-// swarm_dds/dds_test.cpp compare every field, so a field added here but not in
-// a backend's conversion fails a test.
+// generated types. Field names, units and frames are exactly the IDL's. The
+// fields of each struct are listed once, in idl/wire_fields.h (with their
+// defaults, units and frames); the structs below are made from those lists,
+// and so are both backends' conversions, ForEachField and what uses it. The
+// round-trip tests in swarm_dds/ compare every field.
 #pragma once
 
 #include <array>
@@ -13,12 +14,18 @@
 #include <string>
 #include <vector>
 
+#include "idl/wire_fields.h"
+
 namespace swarm::wire {
 
+// Raw IR proximity readings, index = e-puck sensor number.
+using IrReadings = std::array<uint16_t, 8>;
+
+// A member with its default, from a field list.
+#define SWARM_WIRE_MEMBER(type, name, init) type name = init;
+
 struct Pose2D {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
+  SWARM_FIELDS_Pose2D(SWARM_WIRE_MEMBER)
   bool operator==(const Pose2D&) const = default;
 };
 
@@ -31,40 +38,7 @@ enum class BannedTurn : int32_t { kReflect = 0, kTangent, kAppendix };
 enum class DeadEndEscape : int32_t { kOff = 0, kRetreat };
 
 struct ControllerParams {
-  double rho = 0.97;
-  double dead_band_rad = 5.0 * 3.14159265358979323846 / 180.0;
-  double step_lambda_m = 0.15;
-  double step_min_m = 0.07;
-  double step_max_m = 0.50;
-  double turn_rate_rad_s = 100.0 * 3.14159265358979323846 / 180.0;  // 1 deg per 10 ms tick
-  double speed_m_s = 0.1;                                           // 1 mm per 10 ms tick
-  uint16_t ir_threshold = 200;
-  uint16_t debounce_ticks = 4;
-  uint16_t camera_timeout_ticks = 50;
-  double detect_range_m = 0.03;
-  double robot_radius_m = 0.035;
-  double impact_range_m = 0.15;
-  double memory_time_s = 120.0;
-  RepelMethod repel_method = RepelMethod::kTurnBack;
-  double turn_back_jitter_rad = 30.0 * 3.14159265358979323846 / 180.0;
-  double random_range_width_rad = 90.0 * 3.14159265358979323846 / 180.0;
-  double braitenberg_gain = 0.0001;
-  bool banned_repel_boundary = false;
-  CollisionOffset collision_offset = CollisionOffset::kText;
-  OdometryMode odometry = OdometryMode::kTime;
-  double wheel_radius_m = 0.0205;
-  double axle_m = 0.053;
-  uint32_t steps_per_rev = 1000;
-  DebounceMode debounce_mode = DebounceMode::kText;
-  bool camera_none_robot = false;
-  BannedTurn banned_turn = BannedTurn::kReflect;
-  double boundary_distance_m = 0.0;  // 0: impact_range_m
-  double repel_distance_m = 0.0;     // 0: impact_range_m
-  DeadEndEscape dead_end_escape = DeadEndEscape::kOff;
-  uint16_t escape_repels = 3;
-  double escape_window_s = 10.0;
-  double escape_radius_m = 0.15;
-  double escape_step_m = 0.30;
+  SWARM_FIELDS_ControllerParams(SWARM_WIRE_MEMBER)
   bool operator==(const ControllerParams&) const = default;
 };
 
@@ -72,31 +46,19 @@ struct ControllerParams {
 // turns each nominal increment (ds, dyaw) into ds' = distance_scale * ds and
 // dyaw' = turn_scale * dyaw + curvature_rad_per_m * ds'. Neutral = nominal.
 struct OdometryCalibration {
-  double distance_scale = 1.0;       // true / nominal distance, (0, 10)
-  double turn_scale = 1.0;           // true / nominal turn, (0, 10)
-  double curvature_rad_per_m = 0.0;  // heading drift per metre of straight travel, CCW positive
+  SWARM_FIELDS_OdometryCalibration(SWARM_WIRE_MEMBER)
   bool operator==(const OdometryCalibration&) const = default;
   bool neutral() const { return distance_scale == 1.0 && turn_scale == 1.0 && curvature_rad_per_m == 0.0; }
 };
 
 // One robot's calibration for one odometry mode, carried in TrialCommand.
 struct RobotCalibration {
-  std::string robot_id;
-  OdometryMode odometry = OdometryMode::kTime;  // the mode the fit applies to
-  OdometryCalibration calibration;
+  SWARM_FIELDS_RobotCalibration(SWARM_WIRE_MEMBER)
   bool operator==(const RobotCalibration&) const = default;
 };
 
 struct TrialCommand {
-  std::string trial_id;
-  TrialAction action = TrialAction::kPrepare;
-  uint32_t seq = 0;
-  int64_t t_ns = 0;
-  ControllerParams params;
-  std::vector<std::string> robot_ids;
-  uint64_t seed = 0;
-  double duration_s = 0.0;
-  std::vector<RobotCalibration> calibrations;  // per robot id; an agent uses its own for params.odometry
+  SWARM_FIELDS_TrialCommand(SWARM_WIRE_MEMBER)
   bool operator==(const TrialCommand&) const = default;
 };
 
@@ -104,17 +66,7 @@ enum class AgentKind : int32_t { kReal = 0, kSim };
 enum class AgentState : int32_t { kIdle = 0, kReady, kRunning, kFinished, kFault };
 
 struct AgentStatus {
-  std::string robot_id;
-  AgentKind kind = AgentKind::kReal;
-  AgentState state = AgentState::kIdle;
-  std::string trial_id;
-  std::string dds_vendor;
-  std::string mocap_subject;
-  std::string host;
-  uint64_t instance_id = 0;  // random per process start, 0 = not set
-  int64_t t_ns = 0;
-  uint32_t overruns = 0;
-  std::string message;
+  SWARM_FIELDS_AgentStatus(SWARM_WIRE_MEMBER)
   bool operator==(const AgentStatus&) const = default;
 };
 
@@ -132,21 +84,7 @@ enum class FsmState : int32_t {
 };
 
 struct Telemetry {
-  std::string robot_id;
-  std::string trial_id;
-  uint32_t seq = 0;
-  int64_t t_ns = 0;
-  Pose2D pose;  // odom frame
-  FsmState fsm_state = FsmState::kStopped;
-  std::array<uint16_t, 8> ir{};
-  double wheel_left_m_s = 0.0;
-  double wheel_right_m_s = 0.0;
-  uint16_t memory_size = 0;
-  uint16_t memory_robot = 0;
-  uint16_t memory_boundary = 0;
-  double odom_distance_m = 0.0;
-  uint32_t overruns = 0;
-  uint64_t tick = 0;
+  SWARM_FIELDS_Telemetry(SWARM_WIRE_MEMBER)
   bool operator==(const Telemetry&) const = default;
 };
 
@@ -175,63 +113,43 @@ enum class ObstacleKind : int32_t { kUnknown = 0, kRobot, kBoundary };
 enum class CameraClass : int32_t { kNone = 0, kRobot, kBoundary, kNeither };
 
 struct RobotEvent {
-  std::string robot_id;
-  std::string trial_id;
-  uint32_t seq = 0;
-  int64_t t_ns = 0;
-  EventKind kind = EventKind::kObstacleConfirmed;
-  Pose2D pose;  // odom frame
-  double point_x_m = 0.0;
-  double point_y_m = 0.0;
-  ObstacleKind obstacle_kind = ObstacleKind::kUnknown;
-  CameraClass camera_class = CameraClass::kNone;
-  int16_t sensor = -1;
-  double angle_rad = 0.0;
-  uint32_t memory_size = 0;
-  std::string detail;
+  SWARM_FIELDS_RobotEvent(SWARM_WIRE_MEMBER)
   bool operator==(const RobotEvent&) const = default;
 };
 
 struct MocapPose {
-  std::string subject;
-  uint64_t frame = 0;
-  int64_t t_ns = 0;
-  double x_m = 0.0;  // mocap frame
-  double y_m = 0.0;
-  double z_m = 0.0;
-  double qx = 0.0;
-  double qy = 0.0;
-  double qz = 0.0;
-  double qw = 1.0;
-  bool occluded = false;
+  SWARM_FIELDS_MocapPose(SWARM_WIRE_MEMBER)
   bool operator==(const MocapPose&) const = default;
 };
 
 struct VirtualProximity {
-  std::string robot_id;
-  int64_t t_ns = 0;
-  std::array<uint16_t, 8> ir{};
+  SWARM_FIELDS_VirtualProximity(SWARM_WIRE_MEMBER)
   bool operator==(const VirtualProximity&) const = default;
 };
 
 struct BodySensors {
-  std::string robot_id;
-  uint64_t tick = 0;
-  int64_t t_ns = 0;
-  std::array<uint16_t, 8> ir{};
-  CameraClass camera_class = CameraClass::kNone;
-  int32_t steps_left = 0;
-  int32_t steps_right = 0;
+  SWARM_FIELDS_BodySensors(SWARM_WIRE_MEMBER)
   bool operator==(const BodySensors&) const = default;
 };
 
 struct BodyCommand {
-  std::string robot_id;
-  uint64_t tick = 0;
-  double wheel_left_m_s = 0.0;
-  double wheel_right_m_s = 0.0;
-  bool camera_request = false;
+  SWARM_FIELDS_BodyCommand(SWARM_WIRE_MEMBER)
   bool operator==(const BodyCommand&) const = default;
 };
+
+#undef SWARM_WIRE_MEMBER
+
+// ForEachField(s, visit) calls visit(name, value) for every field of wire
+// struct `s`, in IDL order (name: the IDL field name; value: a const
+// reference). Nested structs are one value: visit recurses if it wants to.
+#define SWARM_WIRE_VISIT(type, name, init) visit(#name, s.name);
+#define SWARM_WIRE_FOR_EACH_FIELD(Name)                   \
+  template <typename Visit>                               \
+  void ForEachField(const Name& s, Visit&& visit) {       \
+    SWARM_FIELDS_##Name(SWARM_WIRE_VISIT)                 \
+  }
+SWARM_WIRE_STRUCTS(SWARM_WIRE_FOR_EACH_FIELD)
+#undef SWARM_WIRE_FOR_EACH_FIELD
+#undef SWARM_WIRE_VISIT
 
 }  // namespace swarm::wire

@@ -52,19 +52,24 @@ std::string Num(double v) { return JsonNumber(v); }
 
 }  // namespace
 
-const char* RepelMethodName(wire::RepelMethod v) { return NameOf(v, kRepel); }
-const char* OdometryModeName(wire::OdometryMode v) { return NameOf(v, kOdom); }
-const char* CollisionOffsetName(wire::CollisionOffset v) { return NameOf(v, kOffset); }
-const char* DebounceModeName(wire::DebounceMode v) { return NameOf(v, kDebounce); }
-const char* BannedTurnName(wire::BannedTurn v) { return NameOf(v, kBannedTurn); }
-const char* DeadEndEscapeName(wire::DeadEndEscape v) { return NameOf(v, kEscape); }
-const char* FsmStateName(wire::FsmState v) { return NameOf(v, kFsm); }
-const char* EventKindName(wire::EventKind v) { return NameOf(v, kEvent); }
-const char* ObstacleKindName(wire::ObstacleKind v) { return NameOf(v, kObstacle); }
-const char* CameraClassName(wire::CameraClass v) { return NameOf(v, kCamera); }
-const char* TrialActionName(wire::TrialAction v) { return NameOf(v, kAction); }
-const char* AgentKindName(wire::AgentKind v) { return NameOf(v, kKind); }
-const char* AgentStateName(wire::AgentState v) { return NameOf(v, kState); }
+// FooName and EnumName of each enum Foo, from its names table.
+#define SWARM_ENUM_NAME(Type, names)                                 \
+  const char* Type##Name(wire::Type v) { return NameOf(v, names); } \
+  const char* EnumName(wire::Type v) { return NameOf(v, names); }
+SWARM_ENUM_NAME(RepelMethod, kRepel)
+SWARM_ENUM_NAME(OdometryMode, kOdom)
+SWARM_ENUM_NAME(CollisionOffset, kOffset)
+SWARM_ENUM_NAME(DebounceMode, kDebounce)
+SWARM_ENUM_NAME(BannedTurn, kBannedTurn)
+SWARM_ENUM_NAME(DeadEndEscape, kEscape)
+SWARM_ENUM_NAME(FsmState, kFsm)
+SWARM_ENUM_NAME(EventKind, kEvent)
+SWARM_ENUM_NAME(ObstacleKind, kObstacle)
+SWARM_ENUM_NAME(CameraClass, kCamera)
+SWARM_ENUM_NAME(TrialAction, kAction)
+SWARM_ENUM_NAME(AgentKind, kKind)
+SWARM_ENUM_NAME(AgentState, kState)
+#undef SWARM_ENUM_NAME
 
 bool ParseFsmState(const std::string& name, wire::FsmState* out) { return Parse(name, kFsm, out); }
 bool ParseEventKind(const std::string& name, wire::EventKind* out) { return Parse(name, kEvent, out); }

@@ -33,6 +33,22 @@ const char* TrialActionName(wire::TrialAction v);
 const char* AgentKindName(wire::AgentKind v);
 const char* AgentStateName(wire::AgentState v);
 
+// The same names overloaded on the type, for code that goes over every
+// field of a struct (wire::ForEachField).
+const char* EnumName(wire::RepelMethod v);
+const char* EnumName(wire::OdometryMode v);
+const char* EnumName(wire::CollisionOffset v);
+const char* EnumName(wire::DebounceMode v);
+const char* EnumName(wire::BannedTurn v);
+const char* EnumName(wire::DeadEndEscape v);
+const char* EnumName(wire::FsmState v);
+const char* EnumName(wire::EventKind v);
+const char* EnumName(wire::ObstacleKind v);
+const char* EnumName(wire::CameraClass v);
+const char* EnumName(wire::TrialAction v);
+const char* EnumName(wire::AgentKind v);
+const char* EnumName(wire::AgentState v);
+
 // Inverse of the *Name functions; false when `name` is not an enumerator.
 bool ParseFsmState(const std::string& name, wire::FsmState* out);
 bool ParseEventKind(const std::string& name, wire::EventKind* out);

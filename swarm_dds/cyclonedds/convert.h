@@ -1,5 +1,6 @@
 // Plain (idl/wire_types.h) <-> Cyclone DDS generated C (gen_cyclone/swarm.h)
-// types. Internal to swarm_dds. Every field of every type is converted.
+// types. Internal to swarm_dds. Every field of every type is converted, from
+// the field lists of idl/wire_fields.h.
 //
 // ToGen builds a *borrowing* view for dds_write: its char* point into the
 // plain sample's strings, and sequences into `scratch`, so both must outlive
@@ -19,27 +20,14 @@ struct Scratch {
   std::vector<swarm_msg_RobotCalibration> calibrations;  // TrialCommand.calibrations
 };
 
-void ToGen(const wire::Pose2D& in, swarm_msg_Pose2D& out);
-void ToGen(const wire::ControllerParams& in, swarm_msg_ControllerParams& out);
-void ToGen(const wire::TrialCommand& in, swarm_msg_TrialCommand& out, Scratch& scratch);
-void ToGen(const wire::AgentStatus& in, swarm_msg_AgentStatus& out, Scratch& scratch);
-void ToGen(const wire::Telemetry& in, swarm_msg_Telemetry& out, Scratch& scratch);
-void ToGen(const wire::RobotEvent& in, swarm_msg_RobotEvent& out, Scratch& scratch);
-void ToGen(const wire::MocapPose& in, swarm_msg_MocapPose& out, Scratch& scratch);
-void ToGen(const wire::VirtualProximity& in, swarm_msg_VirtualProximity& out, Scratch& scratch);
-void ToGen(const wire::BodySensors& in, swarm_msg_BodySensors& out, Scratch& scratch);
-void ToGen(const wire::BodyCommand& in, swarm_msg_BodyCommand& out, Scratch& scratch);
-
-void FromGen(const swarm_msg_Pose2D& in, wire::Pose2D& out);
-void FromGen(const swarm_msg_ControllerParams& in, wire::ControllerParams& out);
-void FromGen(const swarm_msg_TrialCommand& in, wire::TrialCommand& out);
-void FromGen(const swarm_msg_AgentStatus& in, wire::AgentStatus& out);
-void FromGen(const swarm_msg_Telemetry& in, wire::Telemetry& out);
-void FromGen(const swarm_msg_RobotEvent& in, wire::RobotEvent& out);
-void FromGen(const swarm_msg_MocapPose& in, wire::MocapPose& out);
-void FromGen(const swarm_msg_VirtualProximity& in, wire::VirtualProximity& out);
-void FromGen(const swarm_msg_BodySensors& in, wire::BodySensors& out);
-void FromGen(const swarm_msg_BodyCommand& in, wire::BodyCommand& out);
+// ToGen / FromGen for every struct of the IDL (SWARM_WIRE_STRUCTS), e.g.
+//   void ToGen(const wire::Telemetry& in, swarm_msg_Telemetry& out, Scratch& scratch);
+//   void FromGen(const swarm_msg_Telemetry& in, wire::Telemetry& out);
+#define SWARM_DECLARE_CONVERT(Name)                                               \
+  void ToGen(const wire::Name& in, swarm_msg_##Name& out, Scratch& scratch); \
+  void FromGen(const swarm_msg_##Name& in, wire::Name& out);
+SWARM_WIRE_STRUCTS(SWARM_DECLARE_CONVERT)
+#undef SWARM_DECLARE_CONVERT
 
 // The generated C type and its topic descriptor for a plain type.
 template <typename Plain> struct GenOf;

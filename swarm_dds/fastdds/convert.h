@@ -1,6 +1,6 @@
 // Plain (idl/wire_types.h) <-> Fast DDS generated (gen_fastdds/swarm.h) types.
-// Internal to swarm_dds. Every field of every type is converted; the
-// round-trip tests compare every field.
+// Internal to swarm_dds. Every field of every type is converted, from the
+// field lists of idl/wire_fields.h; the round-trip tests compare every field.
 #pragma once
 
 #include "gen_fastdds/swarm.h"
@@ -9,27 +9,14 @@
 
 namespace swarm::dds::fast {
 
-void ToGen(const wire::Pose2D& in, msg::Pose2D& out);
-void ToGen(const wire::ControllerParams& in, msg::ControllerParams& out);
-void ToGen(const wire::TrialCommand& in, msg::TrialCommand& out);
-void ToGen(const wire::AgentStatus& in, msg::AgentStatus& out);
-void ToGen(const wire::Telemetry& in, msg::Telemetry& out);
-void ToGen(const wire::RobotEvent& in, msg::RobotEvent& out);
-void ToGen(const wire::MocapPose& in, msg::MocapPose& out);
-void ToGen(const wire::VirtualProximity& in, msg::VirtualProximity& out);
-void ToGen(const wire::BodySensors& in, msg::BodySensors& out);
-void ToGen(const wire::BodyCommand& in, msg::BodyCommand& out);
-
-void FromGen(const msg::Pose2D& in, wire::Pose2D& out);
-void FromGen(const msg::ControllerParams& in, wire::ControllerParams& out);
-void FromGen(const msg::TrialCommand& in, wire::TrialCommand& out);
-void FromGen(const msg::AgentStatus& in, wire::AgentStatus& out);
-void FromGen(const msg::Telemetry& in, wire::Telemetry& out);
-void FromGen(const msg::RobotEvent& in, wire::RobotEvent& out);
-void FromGen(const msg::MocapPose& in, wire::MocapPose& out);
-void FromGen(const msg::VirtualProximity& in, wire::VirtualProximity& out);
-void FromGen(const msg::BodySensors& in, wire::BodySensors& out);
-void FromGen(const msg::BodyCommand& in, wire::BodyCommand& out);
+// ToGen / FromGen for every struct of the IDL (SWARM_WIRE_STRUCTS), e.g.
+//   void ToGen(const wire::Telemetry& in, msg::Telemetry& out);
+//   void FromGen(const msg::Telemetry& in, wire::Telemetry& out);
+#define SWARM_DECLARE_CONVERT(Name)                  \
+  void ToGen(const wire::Name& in, msg::Name& out); \
+  void FromGen(const msg::Name& in, wire::Name& out);
+SWARM_WIRE_STRUCTS(SWARM_DECLARE_CONVERT)
+#undef SWARM_DECLARE_CONVERT
 
 // The generated type and its TopicDataType for a plain type.
 template <typename Plain> struct GenOf;
