@@ -13,6 +13,7 @@ add_subdirectory(dashboard)
 add_library(swarm_log
   log/sqlite_db.cpp
   log/log_writer.cpp
+  log/log_tables.cpp
   log/log_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/log/schema_sql.cpp
 )

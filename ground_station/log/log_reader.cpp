@@ -1,6 +1,7 @@
 #include "ground_station/log/log_reader.h"
 
 #include <filesystem>
+#include <type_traits>
 
 #include "ground_station/log/log_writer.h"
 #include "spec/controller_params_io.h"
@@ -8,6 +9,14 @@
 namespace swarm::log {
 
 namespace {
+
+// The columns each Read*Since row reads, after `id` (TruthRow, OdomRow, EventRow).
+const char* const kTruthSelect = "SELECT id,subject,frame,t_ns,recv_ns,x_m,y_m,z_m,yaw_rad,occluded FROM mocap ";
+const char* const kOdomSelect =
+    "SELECT id,robot_id,seq,t_ns,recv_ns,x_m,y_m,yaw_rad,fsm_state,odom_distance_m FROM telemetry ";
+const char* const kEventSelect =
+    "SELECT id,robot_id,seq,t_ns,recv_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,obstacle_kind,camera_class,"
+    "sensor,angle_rad,detail FROM events ";
 
 const char* const kTables[] = {"trial",  "arena",    "trial_params", "agents",    "status",  "telemetry",
                                "mocap",  "events",   "commands",     "coverage",  "alignment", "metrics",
@@ -27,14 +36,10 @@ LogReader::LogReader(const std::string& path) : db_([&] {
     throw LogError("'" + path + "' is not a trial log: " + e.what());
   }
   if (schema_version_ < 1) throw LogError("'" + path + "' is not a trial log (user_version 0)");
-  truth_ = db_.Prepare(
-      "SELECT id,subject,frame,t_ns,recv_ns,x_m,y_m,z_m,yaw_rad,occluded FROM mocap WHERE id>? ORDER BY id LIMIT ?");
-  odom_ = db_.Prepare(
-      "SELECT id,robot_id,seq,t_ns,recv_ns,x_m,y_m,yaw_rad,fsm_state,odom_distance_m FROM telemetry "
-      "WHERE id>? ORDER BY id LIMIT ?");
-  events_ = db_.Prepare(
-      "SELECT id,robot_id,seq,t_ns,recv_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,obstacle_kind,camera_class,"
-      "sensor,angle_rad,detail FROM events WHERE id>? ORDER BY id LIMIT ?");
+  const std::string page = "WHERE id>? ORDER BY id LIMIT ?";
+  truth_ = db_.Prepare(kTruthSelect + page);
+  odom_ = db_.Prepare(kOdomSelect + page);
+  events_ = db_.Prepare(kEventSelect + page);
 }
 
 LogReader::~LogReader() = default;
@@ -135,97 +140,80 @@ std::vector<std::pair<std::string, std::string>> LogReader::TrialParams() {
 
 namespace {
 
-// Columns id, then the fields in Read*Since order.
+// One column into a field of its type: enums from their names, the sensor's
+// NULL as -1 (no sensor).
+void Read(Statement& q, int i, std::string& v) { v = q.ColumnText(i); }
+void Read(Statement& q, int i, double& v) { v = q.ColumnDouble(i); }
+void Read(Statement& q, int i, bool& v) { v = q.ColumnInt(i) != 0; }
+void Read(Statement& q, int i, int16_t& v) { v = static_cast<int16_t>(q.ColumnIsNull(i) ? -1 : q.ColumnInt(i)); }
+template <typename T>
+  requires std::is_integral_v<T>
+void Read(Statement& q, int i, T& v) {
+  v = static_cast<T>(q.ColumnInt(i));
+}
+void Read(Statement& q, int i, wire::FsmState& v) { spec::ParseFsmState(q.ColumnText(i), &v); }
+void Read(Statement& q, int i, wire::EventKind& v) { spec::ParseEventKind(q.ColumnText(i), &v); }
+void Read(Statement& q, int i, wire::ObstacleKind& v) { spec::ParseObstacleKind(q.ColumnText(i), &v); }
+void Read(Statement& q, int i, wire::CameraClass& v) { spec::ParseCameraClass(q.ColumnText(i), &v); }
+
+// Columns 1, 2, ... (0 is the id) into `fields`, in order.
+template <typename... Fields>
+void ReadColumns(Statement& q, Fields&... fields) {
+  int i = 0;
+  (Read(q, ++i, fields), ...);
+}
+
+// The rows of kTruthSelect, kOdomSelect and kEventSelect, column for column.
 analysis::TruthSample TruthRow(Statement& q) {
   analysis::TruthSample s;
-  s.subject = q.ColumnText(1);
-  s.frame = static_cast<uint64_t>(q.ColumnInt(2));
-  s.t_ns = q.ColumnInt(3);
-  s.recv_ns = q.ColumnInt(4);
-  s.x_m = q.ColumnDouble(5);
-  s.y_m = q.ColumnDouble(6);
-  s.z_m = q.ColumnDouble(7);
-  s.yaw_rad = q.ColumnDouble(8);
-  s.occluded = q.ColumnInt(9) != 0;
+  ReadColumns(q, s.subject, s.frame, s.t_ns, s.recv_ns, s.x_m, s.y_m, s.z_m, s.yaw_rad, s.occluded);
   return s;
 }
 
 analysis::OdomSample OdomRow(Statement& q) {
   analysis::OdomSample s;
-  s.robot_id = q.ColumnText(1);
-  s.seq = static_cast<uint32_t>(q.ColumnInt(2));
-  s.t_ns = q.ColumnInt(3);
-  s.recv_ns = q.ColumnInt(4);
-  s.x_m = q.ColumnDouble(5);
-  s.y_m = q.ColumnDouble(6);
-  s.yaw_rad = q.ColumnDouble(7);
-  spec::ParseFsmState(q.ColumnText(8), &s.fsm_state);
-  s.odom_distance_m = q.ColumnDouble(9);
+  ReadColumns(q, s.robot_id, s.seq, s.t_ns, s.recv_ns, s.x_m, s.y_m, s.yaw_rad, s.fsm_state, s.odom_distance_m);
   return s;
 }
 
 analysis::EventSample EventRow(Statement& q) {
   analysis::EventSample s;
-  s.robot_id = q.ColumnText(1);
-  s.seq = static_cast<uint32_t>(q.ColumnInt(2));
-  s.t_ns = q.ColumnInt(3);
-  s.recv_ns = q.ColumnInt(4);
-  spec::ParseEventKind(q.ColumnText(5), &s.kind);
-  s.x_m = q.ColumnDouble(6);
-  s.y_m = q.ColumnDouble(7);
-  s.yaw_rad = q.ColumnDouble(8);
-  s.point_x_m = q.ColumnDouble(9);
-  s.point_y_m = q.ColumnDouble(10);
-  spec::ParseObstacleKind(q.ColumnText(11), &s.obstacle_kind);
-  spec::ParseCameraClass(q.ColumnText(12), &s.camera_class);
-  s.sensor = static_cast<int16_t>(q.ColumnIsNull(13) ? -1 : q.ColumnInt(13));
-  s.angle_rad = q.ColumnDouble(14);
-  s.detail = q.ColumnText(15);
+  ReadColumns(q, s.robot_id, s.seq, s.t_ns, s.recv_ns, s.kind, s.x_m, s.y_m, s.yaw_rad, s.point_x_m, s.point_y_m,
+              s.obstacle_kind, s.camera_class, s.sensor, s.angle_rad, s.detail);
   return s;
 }
 
 }  // namespace
 
-Page<analysis::TruthSample> LogReader::TruthSince(int64_t after_id, int64_t limit) {
-  Page<analysis::TruthSample> page;
+namespace {
+
+// The rows of a prepared "... WHERE id>? ORDER BY id LIMIT ?" statement.
+template <typename T>
+Page<T> PageOf(Statement& q, T (*row)(Statement&), int64_t after_id, int64_t limit) {
+  Page<T> page;
   page.last_id = after_id;
-  Statement& q = truth_;
   q.BindInt(1, after_id);
   q.BindInt(2, limit);
   while (q.Step()) {
     page.last_id = q.ColumnInt(0);
-    page.rows.push_back(TruthRow(q));
+    page.rows.push_back(row(q));
   }
   q.Reset();
   return page;
+}
+
+}  // namespace
+
+Page<analysis::TruthSample> LogReader::TruthSince(int64_t after_id, int64_t limit) {
+  return PageOf(truth_, TruthRow, after_id, limit);
 }
 
 Page<analysis::OdomSample> LogReader::OdomSince(int64_t after_id, int64_t limit) {
-  Page<analysis::OdomSample> page;
-  page.last_id = after_id;
-  Statement& q = odom_;
-  q.BindInt(1, after_id);
-  q.BindInt(2, limit);
-  while (q.Step()) {
-    page.last_id = q.ColumnInt(0);
-    page.rows.push_back(OdomRow(q));
-  }
-  q.Reset();
-  return page;
+  return PageOf(odom_, OdomRow, after_id, limit);
 }
 
 Page<analysis::EventSample> LogReader::EventsSince(int64_t after_id, int64_t limit) {
-  Page<analysis::EventSample> page;
-  page.last_id = after_id;
-  Statement& q = events_;
-  q.BindInt(1, after_id);
-  q.BindInt(2, limit);
-  while (q.Step()) {
-    page.last_id = q.ColumnInt(0);
-    page.rows.push_back(EventRow(q));
-  }
-  q.Reset();
-  return page;
+  return PageOf(events_, EventRow, after_id, limit);
 }
 
 std::vector<CoveragePoint> LogReader::Coverage(const std::string& source) {
@@ -245,11 +233,26 @@ std::vector<EventKey> LogReader::EventKeys() {
   return out;
 }
 
+namespace {
+
+// Runs `read` in one read transaction: every table from the same snapshot.
+template <typename Read>
+void InOneSnapshot(Database& db, Read&& read) {
+  db.Exec("BEGIN");
+  try {
+    read();
+  } catch (...) {
+    db.Exec("COMMIT");
+    throw;
+  }
+  db.Exec("COMMIT");
+}
+
+}  // namespace
+
 analysis::TrialData LogReader::ReadTrialData() {
   analysis::TrialData data;
-  // One read transaction: every table from the same snapshot.
-  db_.Exec("BEGIN");
-  try {
+  InOneSnapshot(db_, [&] {
     data.arena = Arena();
     for (AgentRow& a : Agents()) data.agents.push_back(std::move(a.info));
     data.segments = AgentSegments();
@@ -257,38 +260,24 @@ analysis::TrialData LogReader::ReadTrialData() {
     data.odom = OdomSince(0).rows;
     data.events = EventsSince(0).rows;
     if (const auto t = Trial(); t && t->start_ns) data.start_recv_ns = *t->start_ns;
-  } catch (...) {
-    db_.Exec("COMMIT");
-    throw;
-  }
-  db_.Exec("COMMIT");
+  });
   return data;
 }
 
 RobotHistory LogReader::ReadRobotHistory(const std::string& robot_id, const std::string& subject) {
   RobotHistory h;
-  db_.Exec("BEGIN");  // one snapshot
-  try {
-    Statement e = db_.Prepare(
-        "SELECT id,robot_id,seq,t_ns,recv_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,obstacle_kind,camera_class,"
-        "sensor,angle_rad,detail FROM events WHERE robot_id=? ORDER BY id");
+  InOneSnapshot(db_, [&] {
+    Statement e = db_.Prepare(std::string(kEventSelect) + "WHERE robot_id=? ORDER BY id");
     e.BindText(1, robot_id);
     while (e.Step()) h.events.push_back(EventRow(e));
-    Statement o = db_.Prepare(
-        "SELECT id,robot_id,seq,t_ns,recv_ns,x_m,y_m,yaw_rad,fsm_state,odom_distance_m FROM telemetry "
-        "WHERE robot_id=? ORDER BY t_ns DESC, id DESC LIMIT 1");
+    Statement o = db_.Prepare(std::string(kOdomSelect) + "WHERE robot_id=? ORDER BY t_ns DESC, id DESC LIMIT 1");
     o.BindText(1, robot_id);
     if (o.Step()) h.last_odom = OdomRow(o);
-    Statement t = db_.Prepare(
-        "SELECT id,subject,frame,t_ns,recv_ns,x_m,y_m,z_m,yaw_rad,occluded FROM mocap WHERE subject=? AND occluded=0 "
-        "ORDER BY t_ns DESC, id DESC LIMIT 1");
+    Statement t =
+        db_.Prepare(std::string(kTruthSelect) + "WHERE subject=? AND occluded=0 ORDER BY t_ns DESC, id DESC LIMIT 1");
     t.BindText(1, subject);
     if (t.Step()) h.last_truth = TruthRow(t);
-  } catch (...) {
-    db_.Exec("COMMIT");
-    throw;
-  }
-  db_.Exec("COMMIT");
+  });
   return h;
 }
 

@@ -1,4 +1,6 @@
 // The trial log writer: one SQLite file per trial (schema: schema.sql).
+// This class is the queue and the transaction policy; the SQL of each table
+// (statements, validation, binding) is LogTables' (log_tables.h).
 //
 // Producers (DDS reader callbacks, the orchestrator) call the Append*/Mark*
 // methods from any thread; they only copy the row into an in-memory queue and
@@ -18,7 +20,6 @@
 // in recorder_stats and not written at all.
 #pragma once
 
-#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -26,12 +27,12 @@
 #include <mutex>
 #include <string>
 #include <thread>
-#include <variant>
 #include <vector>
 
+#include "ground_station/log/log_rows.h"
+#include "idl/wire_types.h"
 #include "spec/trial_info.h"
 #include "spec/trial_spec.h"
-#include "idl/wire_types.h"
 
 namespace swarm::common {
 class ShutdownFlush;
@@ -39,17 +40,13 @@ class ShutdownFlush;
 
 namespace swarm::log {
 
+class LogTables;
+
 // The schema version this writer creates (PRAGMA user_version).
 constexpr int kSchemaVersion = 3;
 
 // The schema text (schema.sql, compiled in).
 extern const char* const kSchemaSql;
-
-// Receive-side times of one sample, both ns.
-struct RecvTimes {
-  int64_t recv_ns = 0;  // recorder clock (CLOCK_REALTIME)
-  int64_t src_ns = 0;   // DDS source timestamp, 0 if unknown
-};
 
 struct LogWriterOptions {
   std::string path;                          // created (with its directory) if missing
@@ -111,12 +108,7 @@ class LogWriter {
   void WriteHandover(const std::string& robot_id, int64_t t_ns, int64_t recv_ns, const std::string& kind,
                      const std::string& mocap_subject, const std::string& reason, const std::string& detail);
   void WriteCoverage(const std::string& source, double t_s, double coverage, int64_t recv_ns);
-  struct Alignment {
-    std::string robot_id;
-    std::string source;  // 'live' | 'report'
-    double scale = 0, extent_ratio_x = 0, extent_ratio_y = 0, ate_rmse_m = 0, drift_per_m = 0;
-    int64_t pairs = 0;
-  };
+  using Alignment = AlignmentResult;
   void WriteAlignment(const Alignment& a, int64_t recv_ns);
   void WriteMetric(const std::string& name, const std::string& robot_id, double value, int64_t recv_ns);
 
@@ -131,35 +123,32 @@ class LogWriter {
   const std::string& path() const { return options_.path; }
 
  private:
-  struct TrialRow { spec::TrialInfo info; int64_t created_ns; };
-  struct StartRow { int64_t start_ns; };
-  struct StopRow { int64_t stop_ns; std::string reason; };
-  struct MissingStopsRow { std::string robot_ids; };
-  struct SlotRow { std::string robot_id; spec::SlotMode slot; std::string mocap_subject; };
-  struct LostRow { std::string robot_id; int64_t t_ns; int64_t recv_ns; std::string detail; };
-  struct KindRow {
-    std::string robot_id, kind, mocap_subject;
-    int64_t t_ns, recv_ns;
-    std::string reason, handover_detail;  // detail empty: no HANDOVER event
+  using Row = queued::Row;
+  // What the writer thread took from the queue.
+  struct Taken {
+    uint64_t target = 0;  // rows pushed when it took them: done once they are written
+    bool last = false;    // closing: nothing more will be queued
   };
-  struct CoverageRow { std::string source; double t_s; double coverage; int64_t recv_ns; };
-  struct AlignmentRow { Alignment a; int64_t recv_ns; };
-  struct MetricRow { std::string name; std::string robot_id; double value; int64_t recv_ns; };
-  template <typename T>
-  struct Sample { T msg; RecvTimes times; };
-  // TrialRow is boxed: it is several times larger than a sample, and every
-  // queued row takes the size of the largest alternative.
-  using Row = std::variant<Sample<wire::Telemetry>, Sample<wire::MocapPose>, Sample<wire::RobotEvent>,
-                           Sample<wire::AgentStatus>, Sample<wire::TrialCommand>, std::unique_ptr<TrialRow>,
-                           StartRow, StopRow, MissingStopsRow,
-                           SlotRow, LostRow, KindRow, CoverageRow, AlignmentRow, MetricRow>;
-  class Impl;
+  // One transaction's outcome.
+  struct Transaction {
+    size_t end = 0;        // rows [begin, end) of the batch are done
+    WriterStats delta;     // their recorder_stats counts
+    int64_t written = 0;   // rows in the log
+    int64_t duration_ns = 0;
+  };
 
   void Push(Row row);
+  // Writer thread:
   void Run();
+  Taken TakeBatch(std::vector<Row>& batch);
+  void WriteBatch(const std::vector<Row>& batch);
+  Transaction WriteTransaction(const std::vector<Row>& batch, size_t begin);
+  void Committed(const Transaction& t);
 
   LogWriterOptions options_;
-  std::unique_ptr<Impl> impl_;  // SQLite side, used only by the writer thread
+  std::unique_ptr<LogTables> tables_;  // SQLite side, used only by the writer thread
+  WriterStats topic_totals_;           // what the log's recorder_stats says; writer thread only
+  int64_t rows_since_checkpoint_ = 0;  // writer thread only
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;     // writer: rows queued, flush or close

@@ -55,17 +55,22 @@ wire::AgentStatus StatusOf(const std::string& robot, uint64_t instance_id) {
   return s;
 }
 
+// Trial t-1 with one real robot, r1, whose status carries `instance_id`.
+void WriteOneRobotTrial(LogWriter& writer, uint64_t instance_id) {
+  const spec::TrialSpec spec = spec::ParseTrialSpec(
+      "trial: t\narena: {shape: rectangle, width_m: 1, height_m: 1}\nrobots: [{id: r1, mode: real}]\n"
+      "stop: {duration_s: 10}\n");
+  writer.WriteTrial(spec::TrialInfoFromSpec(spec, "t-1"), 1);
+  writer.Append(StatusOf("r1", instance_id), {10, 5});
+}
+
 // Version 3: the agent's instance id in status and agents, the robots whose
 // TRIAL_STOP never came in trial.
 TEST(LogWriter, RecordsInstanceIdsAndMissingTrialStops) {
   TempLog tmp("v2");
   {
     LogWriter writer({tmp.path()});
-    spec::TrialSpec spec = spec::ParseTrialSpec(
-        "trial: t\narena: {shape: rectangle, width_m: 1, height_m: 1}\nrobots: [{id: r1, mode: real}]\n"
-        "stop: {duration_s: 10}\n");
-    writer.WriteTrial(spec::TrialInfoFromSpec(spec, "t-1"), 1);
-    writer.Append(StatusOf("r1", 0x7000'0000'0000'00a1ULL), {10, 5});
+    WriteOneRobotTrial(writer, 0x7000'0000'0000'00a1ULL);
     writer.MarkMissingTrialStops({"r2", "r3"});
   }
   LogReader reader(tmp.path());
@@ -82,11 +87,7 @@ TEST(LogWriter, AVersion1LogIsReadAndUpgradedWhenContinued) {
   TempLog tmp("v1");
   {
     LogWriter writer({tmp.path()});
-    spec::TrialSpec spec = spec::ParseTrialSpec(
-        "trial: t\narena: {shape: rectangle, width_m: 1, height_m: 1}\nrobots: [{id: r1, mode: real}]\n"
-        "stop: {duration_s: 10}\n");
-    writer.WriteTrial(spec::TrialInfoFromSpec(spec, "t-1"), 1);
-    writer.Append(StatusOf("r1", 0), {10, 5});
+    WriteOneRobotTrial(writer, 0);
   }
   {
     Database db(tmp.path(), Database::Mode::kReadWriteCreate);
@@ -136,19 +137,10 @@ TEST(LogWriter, RoundTripsEveryTopic) {
     writer.MarkStart(2000);
     writer.Append(MakeTelemetry("epuck1", 7), {3000, 2999});
     writer.Append(MakeMocap("epuck1", 42), {3001, 2998});
-    wire::RobotEvent e;
-    e.robot_id = "epuck1";
-    e.seq = 3;
-    e.t_ns = 123;
-    e.kind = wire::EventKind::kPointStored;
-    e.pose = {0.1, 0.2, 0.3};
-    e.point_x_m = 0.15;
-    e.point_y_m = 0.25;
-    e.obstacle_kind = wire::ObstacleKind::kRobot;
-    e.camera_class = wire::CameraClass::kNeither;
-    e.sensor = 6;
-    e.angle_rad = -1.0;
-    e.detail = "it's \"quoted\"";
+    const wire::RobotEvent e{.robot_id = "epuck1", .seq = 3, .t_ns = 123, .kind = wire::EventKind::kPointStored,
+                             .pose = {0.1, 0.2, 0.3}, .point_x_m = 0.15, .point_y_m = 0.25,
+                             .obstacle_kind = wire::ObstacleKind::kRobot, .camera_class = wire::CameraClass::kNeither,
+                             .sensor = 6, .angle_rad = -1.0, .detail = "it's \"quoted\""};
     writer.Append(e, {3002, 0});
     wire::AgentStatus st;
     st.robot_id = "epuck1";
@@ -237,6 +229,13 @@ TEST(LogWriter, RoundTripsEveryTopic) {
   EXPECT_EQ(data.agents.size(), 2u);
 }
 
+// One topic's recorder_stats counters.
+void ExpectCounts(const TopicStats& t, int64_t received, int64_t written, int64_t malformed) {
+  EXPECT_EQ(t.received, received);
+  EXPECT_EQ(t.written, written);
+  EXPECT_EQ(t.malformed, malformed);
+}
+
 TEST(LogWriter, MalformedSamplesAreCountedNotWritten) {
   TempLog tmp("malformed");
   WriterStats stats;
@@ -265,12 +264,9 @@ TEST(LogWriter, MalformedSamplesAreCountedNotWritten) {
     writer.Flush();
     stats = writer.stats();
   }
-  EXPECT_EQ(stats.telemetry.received, 4);
-  EXPECT_EQ(stats.telemetry.written, 1);
-  EXPECT_EQ(stats.telemetry.malformed, 3);
-  EXPECT_EQ(stats.mocap.malformed, 1);
-  EXPECT_EQ(stats.mocap.written, 1);
-  EXPECT_EQ(stats.events.malformed, 1);
+  ExpectCounts(stats.telemetry, 4, 1, 3);
+  ExpectCounts(stats.mocap, 2, 1, 1);
+  ExpectCounts(stats.events, 1, 0, 1);
   LogReader reader(tmp.path());
   EXPECT_EQ(reader.Count("telemetry"), 1);
   const auto truth = reader.TruthSince(0).rows;
@@ -371,11 +367,8 @@ TEST(LogWriter, ARowSqliteRefusesInAMultiRowInsertCostsOnlyThatRow) {
     writer.Flush();
     stats = writer.stats();
   }
-  EXPECT_EQ(stats.telemetry.received, 100);
-  EXPECT_EQ(stats.telemetry.written, 98);
-  EXPECT_EQ(stats.telemetry.malformed, 2);
-  EXPECT_EQ(stats.mocap.written, 99);
-  EXPECT_EQ(stats.mocap.malformed, 1);
+  ExpectCounts(stats.telemetry, 100, 98, 2);
+  ExpectCounts(stats.mocap, 100, 99, 1);
   Database db(tmp.path(), Database::Mode::kReadOnly);
   std::vector<int64_t> seqs;
   Statement q = db.Prepare("SELECT seq FROM telemetry ORDER BY id");

@@ -16,6 +16,7 @@
 
 #include "common/clock.h"
 #include "common/signals.h"
+#include "common/strings.h"
 #include "ground_station/keys/keys.h"
 #include "ground_station/log/log_reader.h"
 #include "ground_station/log/log_writer.h"
@@ -39,14 +40,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kPoll = std::chrono::milliseconds(50);
 
-std::string Join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) {
-    if (!out.empty()) out += ',';
-    out += s;
-  }
-  return out;
-}
+std::string Join(const std::vector<std::string>& v) { return common::JoinWithCommas(v); }
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
