@@ -1,10 +1,11 @@
 // Test-only helpers shared by every folder's tests: a fresh temporary
-// directory, the message of an exception.
+// directory, the message of an exception, the parts a text lacks.
 #pragma once
 
 #include <unistd.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 
 namespace swarm::common::testing {
@@ -27,6 +28,16 @@ std::string WhatOf(F f) {
     return e.what();
   }
   return "";
+}
+
+// The `parts` that are not in `text`, one a line; "" when it has them all
+// (EXPECT_EQ(MissingParts(json, {...}), "") names what is missing).
+inline std::string MissingParts(const std::string& text, std::initializer_list<const char*> parts) {
+  std::string missing;
+  for (const char* p : parts) {
+    if (text.find(p) == std::string::npos) missing += std::string(p) + "\n";
+  }
+  return missing;
 }
 
 }  // namespace swarm::common::testing

@@ -1,6 +1,12 @@
 #include "spec/controller_params_io.h"
 
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
+#include "robot_agent/controller/params_table.h"
 
 namespace swarm::spec {
 namespace {
@@ -22,11 +28,20 @@ TEST(ControllerParamsIo, EveryFieldNamedOnceInSiUnits) {
 
 TEST(ControllerParamsIo, JsonQuotesEnumsNotNumbers) {
   const std::string json = ControllerParamsJson(wire::ControllerParams{});
-  EXPECT_NE(json.find("\"impact_range_m\":0.15"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"repel_method\":\"TURN_BACK\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"banned_repel_boundary\":false"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"debounce_mode\":\"TEXT\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"dead_end_escape\":\"OFF\""), std::string::npos) << json;
+  EXPECT_EQ(common::testing::MissingParts(json, {"\"impact_range_m\":0.15", "\"repel_method\":\"TURN_BACK\"",
+                                                "\"banned_repel_boundary\":false", "\"debounce_mode\":\"TEXT\"",
+                                                "\"dead_end_escape\":\"OFF\""}),
+            "")
+      << json;
+}
+
+// The params table (controller/params_table.h) and the wire field list
+// (idl/wire_fields.h) name the same fields in the same order.
+TEST(ControllerParamsIo, ParamsTableFollowsTheWireFieldList) {
+  std::vector<std::string> wire_names, table_names;
+  wire::ForEachField(wire::ControllerParams{}, [&](const char* name, const auto&) { wire_names.push_back(name); });
+  for (const controller::ParamField& f : controller::ControllerParamFields()) table_names.push_back(f.name);
+  EXPECT_EQ(table_names, wire_names);
 }
 
 TEST(ControllerParamsIo, JsonStringEscapes) {

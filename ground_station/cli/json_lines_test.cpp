@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 namespace swarm::cli {
 namespace {
+
+using common::testing::MissingParts;
 
 TEST(JsonLines, TelemetryHasIdlFieldNamesAndEnumNames) {
   wire::Telemetry t;
@@ -16,12 +20,11 @@ TEST(JsonLines, TelemetryHasIdlFieldNamesAndEnumNames) {
   EXPECT_EQ(j.front(), '{');
   EXPECT_EQ(j.back(), '}');
   EXPECT_EQ(j.find('\n'), std::string::npos);
-  EXPECT_NE(j.find("\"topic\":\"swarm/telemetry\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"robot_id\":\"r\\\"1\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"pose\":{\"x_m\":0.5,\"y_m\":-0.25,\"yaw_rad\":1}"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"fsm_state\":\"REPEL_TURN\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"ir\":[0,0,300,0,0,0,0,0]"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"recv_ns\":42"), std::string::npos) << j;
+  EXPECT_EQ(MissingParts(j, {"\"topic\":\"swarm/telemetry\"", "\"robot_id\":\"r\\\"1\"",
+                             "\"pose\":{\"x_m\":0.5,\"y_m\":-0.25,\"yaw_rad\":1}", "\"fsm_state\":\"REPEL_TURN\"",
+                             "\"ir\":[0,0,300,0,0,0,0,0]", "\"recv_ns\":42"}),
+            "")
+      << j;
 }
 
 TEST(JsonLines, CommandCarriesParamsAndRobotIds) {
@@ -30,9 +33,8 @@ TEST(JsonLines, CommandCarriesParamsAndRobotIds) {
   c.action = wire::TrialAction::kStart;
   c.robot_ids = {"a", "b"};
   const std::string j = ToJson(c, 1);
-  EXPECT_NE(j.find("\"action\":\"START\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"robot_ids\":[\"a\",\"b\"]"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"params\":{\"rho\":0.97"), std::string::npos) << j;
+  EXPECT_EQ(MissingParts(j, {"\"action\":\"START\"", "\"robot_ids\":[\"a\",\"b\"]", "\"params\":{\"rho\":0.97"}), "")
+      << j;
 }
 
 TEST(JsonLines, MocapAndEventsAndStatus) {
