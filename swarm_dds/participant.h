@@ -84,24 +84,6 @@ struct ReaderCallbacks {
   std::function<void(const LivelinessChange&)> on_liveliness;
 };
 
-// How one reader deviates from its topic's QoS, staying compatible with the
-// topic's writers (history is not part of matching).
-struct ReaderOptions {
-  // KEEP_ALL history instead of the topic's keep-last depth: every sample
-  // that reaches this reader is handed to on_sample. With keep-last, samples
-  // of one instance that arrive together (several in one datagram from a
-  // batching writer, or a burst while the callback runs) overwrite each
-  // other beyond the depth before the callback takes them. For readers that
-  // must record everything (the ground station's recorder); the history's
-  // memory is bounded only by how fast the callback returns.
-  bool keep_all = false;
-  // BEST_EFFORT instead of a reliable topic's RELIABLE: the writer sends
-  // once and never repairs for this reader (a reliable writer matches a
-  // best-effort reader). For streams where the newest sample replaces a lost
-  // one and a late repair is worse than none (the real-time remote body).
-  bool best_effort = false;
-};
-
 // --- type-erased layer implemented by each backend -------------------------
 
 class RawWriter {

@@ -69,10 +69,10 @@ const TopicInfo& Topic(TopicId id) {
   throw std::invalid_argument("swarm_dds: unknown TopicId " + std::to_string(static_cast<int>(id)));
 }
 
-QosSpec ReaderQos(TopicId id, bool keep_all, bool best_effort) {
+QosSpec ReaderQos(TopicId id, const ReaderOptions& options) {
   QosSpec qos = Topic(id).qos;
-  if (keep_all) qos.history = History::kKeepAll;
-  if (best_effort) qos.reliability = Reliability::kBestEffort;
+  if (options.keep_all) qos.history = History::kKeepAll;
+  if (options.best_effort) qos.reliability = Reliability::kBestEffort;
   return qos;
 }
 

@@ -53,10 +53,26 @@ struct TopicInfo {
 // The table. Rationale for each QoS is in docs/design.md's topic table.
 const TopicInfo& Topic(TopicId id);
 
-// The QoS of a reader of `id`: the topic's, with KEEP_ALL history when
-// `keep_all` and BEST_EFFORT reliability when `best_effort` (see
-// ReaderOptions in participant.h).
-QosSpec ReaderQos(TopicId id, bool keep_all, bool best_effort = false);
+// How one reader deviates from its topic's QoS, staying compatible with the
+// topic's writers (history is not part of matching).
+struct ReaderOptions {
+  // KEEP_ALL history instead of the topic's keep-last depth: every sample
+  // that reaches this reader is handed to on_sample. With keep-last, samples
+  // of one instance that arrive together (several in one datagram from a
+  // batching writer, or a burst while the callback runs) overwrite each
+  // other beyond the depth before the callback takes them. For readers that
+  // must record everything (the ground station's recorder); the history's
+  // memory is bounded only by how fast the callback returns.
+  bool keep_all = false;
+  // BEST_EFFORT instead of a reliable topic's RELIABLE: the writer sends
+  // once and never repairs for this reader (a reliable writer matches a
+  // best-effort reader). For streams where the newest sample replaces a lost
+  // one and a late repair is worse than none (the real-time remote body).
+  bool best_effort = false;
+};
+
+// The QoS of a reader of `id`: the topic's, changed as `options` says.
+QosSpec ReaderQos(TopicId id, const ReaderOptions& options = {});
 
 // The QoS of a writer of `id`: the topic's; with write batching (see
 // ParticipantOptions::write_batching) a keep-last writer keeps at least

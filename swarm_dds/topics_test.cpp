@@ -68,13 +68,13 @@ TEST(Topics, QosFollowsDesign) {
 
 TEST(Topics, ReaderOptionsChangeOnlyTheirField) {
   const QosSpec body = Topic(TopicId::kBodyCommand).qos;
-  const QosSpec best_effort = ReaderQos(TopicId::kBodyCommand, false, true);
+  const QosSpec best_effort = ReaderQos(TopicId::kBodyCommand, {.best_effort = true});
   EXPECT_EQ(body.reliability, Reliability::kReliable);
   EXPECT_EQ(best_effort.reliability, Reliability::kBestEffort);
   EXPECT_EQ(best_effort.history, body.history);
   EXPECT_EQ(best_effort.depth, body.depth);
-  EXPECT_EQ(ReaderQos(TopicId::kBodyCommand, true).history, History::kKeepAll);
-  EXPECT_EQ(ReaderQos(TopicId::kBodyCommand, true).reliability, Reliability::kReliable);
+  EXPECT_EQ(ReaderQos(TopicId::kBodyCommand, {.keep_all = true}).history, History::kKeepAll);
+  EXPECT_EQ(ReaderQos(TopicId::kBodyCommand, {.keep_all = true}).reliability, Reliability::kReliable);
 }
 
 TEST(Topics, UnknownIdThrows) { EXPECT_THROW(Topic(static_cast<TopicId>(99)), std::invalid_argument); }

@@ -387,7 +387,7 @@ class CycloneParticipant final : public Participant {
     return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawReader> {
       using Plain = typename decltype(tag)::type;
       return std::make_unique<CycloneReader<Plain>>(subscriber_, GetTopic<Plain>(id),
-                                                    ReaderQos(id, options.keep_all, options.best_effort),
+                                                    ReaderQos(id, options),
                                                     std::move(callbacks), std::string(Topic(id).name),
                                                     !writer_partition_.empty() && IsRobotKeyed(id));
     });

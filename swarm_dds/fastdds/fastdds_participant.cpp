@@ -403,7 +403,7 @@ class FastParticipant final : public Participant {
     return VisitTopic(id, [&](auto tag) -> std::unique_ptr<RawReader> {
       using Plain = typename decltype(tag)::type;
       return std::make_unique<FastReader<Plain>>(subscriber_, GetTopic<Plain>(id),
-                                                 ReaderQos(id, options.keep_all, options.best_effort),
+                                                 ReaderQos(id, options),
                                                  std::move(callbacks), IsRobotKeyed(id) ? partitions_.get() : nullptr);
     });
   }
