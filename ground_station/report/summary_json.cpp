@@ -2,6 +2,8 @@
 // analysis/README.md "summary.json").
 #include <cstdint>
 #include <optional>
+#include <string_view>
+#include <utility>
 
 #include "common/json_writer.h"
 #include "ground_station/report/report.h"
@@ -78,12 +80,12 @@ void WriteAlignmentJson(JsonWriter& j, const RobotResult& r) {
   j.Field("tx_m", ok ? std::optional<double>(al.sim2.tx_m) : std::nullopt);
   j.Field("ty_m", ok ? std::optional<double>(al.sim2.ty_m) : std::nullopt);
   j.EndObject();
-  j.Field("truth_extent_x_m", al.truth_extent_x_m);
-  j.Field("truth_extent_y_m", al.truth_extent_y_m);
-  j.Field("odom_extent_x_m", al.odom_extent_x_m);
-  j.Field("odom_extent_y_m", al.odom_extent_y_m);
-  j.Field("truth_path_m", al.truth_path_m);
-  j.Field("odom_path_m", al.odom_path_m);
+  // Extents and path lengths, m: truth in the mocap frame, odometry after the SE(2) rotation.
+  const std::pair<std::string_view, double> lengths_m[] = {
+      {"truth_extent_x_m", al.truth_extent_x_m}, {"truth_extent_y_m", al.truth_extent_y_m},
+      {"odom_extent_x_m", al.odom_extent_x_m},   {"odom_extent_y_m", al.odom_extent_y_m},
+      {"truth_path_m", al.truth_path_m},         {"odom_path_m", al.odom_path_m}};
+  for (const auto& [key, v] : lengths_m) j.Field(key, v);
 }
 
 void WriteEventsJson(JsonWriter& j, const analysis::RobotEventStats& ev) {
