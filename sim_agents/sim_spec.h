@@ -114,6 +114,21 @@ struct OdometryErrorSpec {
   // robot keeps its errors across trials like a physical one (what
   // calibrating a robot needs); the noise terms still follow the trial seed.
   uint64_t robot_errors_seed = 0;
+
+  // No drive errors: the wheels do what they are told, the loop keeps its
+  // period (sim.errors: none).
+  static OdometryErrorSpec None() {
+    OdometryErrorSpec e;
+    e.distance_scale = {1.0, 0.0};
+    e.turn_scale = {1.0, 0.0};
+    e.wheel_diameter_ratio = {1.0, 0.0};
+    e.wheelbase_ratio = {1.0, 0.0};
+    e.battery_fade_per_min = {0.0, 0.0};
+    e.slip_variance_m = 0.0;
+    e.loop_period_ratio = {1.0, 0.0};
+    e.loop_jitter_sd = 0.0;
+    return e;
+  }
 };
 
 struct IrSpec {

@@ -12,15 +12,7 @@ inline SimSpec PerfectSpec(double width_m = 2.0, double height_m = 2.0) {
   SimSpec s;
   s.arena.width_m = width_m;
   s.arena.height_m = height_m;
-  OdometryErrorSpec& o = s.odometry_error;
-  o.distance_scale = {1.0, 0.0};
-  o.turn_scale = {1.0, 0.0};
-  o.wheel_diameter_ratio = {1.0, 0.0};
-  o.wheelbase_ratio = {1.0, 0.0};
-  o.battery_fade_per_min = {0.0, 0.0};
-  o.loop_period_ratio = {1.0, 0.0};
-  o.slip_variance_m = 0.0;
-  o.loop_jitter_sd = 0.0;
+  s.odometry_error = OdometryErrorSpec::None();
   s.ir.noise_scale = 0.0;
   return s;
 }

@@ -95,15 +95,7 @@ sim::SimSpec BuildSimSpec(const TrialSpec& spec, const std::vector<std::string>&
   if (spec.sim.error_model == "none") {
     // An ideal world: wheels do what they are told, sensors are noise-free,
     // the camera never errs.
-    sim::OdometryErrorSpec& e = out.odometry_error;
-    e.distance_scale = {1.0, 0.0};
-    e.turn_scale = {1.0, 0.0};
-    e.wheel_diameter_ratio = {1.0, 0.0};
-    e.wheelbase_ratio = {1.0, 0.0};
-    e.battery_fade_per_min = {0.0, 0.0};
-    e.slip_variance_m = 0.0;
-    e.loop_period_ratio = {1.0, 0.0};
-    e.loop_jitter_sd = 0.0;
+    out.odometry_error = sim::OdometryErrorSpec::None();
     out.ir.noise_scale = 0.0;
     out.camera.p50_lux = 1e-6;
   }
