@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_agents/batch.h"
+#include "swarm_dds/dds_test_util.h"
 #include "sim_agents/test_util.h"
 
 namespace swarm::sim {
@@ -36,36 +37,17 @@ std::unique_ptr<dds::Participant> Join(int domain, dds::Vendor vendor = dds::Ven
 // What a ground station sees: every topic the sim writes.
 struct Observer {
   explicit Observer(dds::Participant& p) : trial(p) {
-    dds::ReaderCallbacks<wire::MocapPose> mc;
-    mc.on_sample = [this](const wire::MocapPose& m, const dds::SampleInfo&) {
-      std::lock_guard l(mu);
-      mocap[{m.subject, m.frame}] = m;
-    };
-    mocap_reader = std::make_unique<dds::Reader<wire::MocapPose>>(p, std::move(mc));
-    dds::ReaderCallbacks<wire::RobotEvent> ec;
-    ec.on_sample = [this](const wire::RobotEvent& e, const dds::SampleInfo&) {
-      std::lock_guard l(mu);
-      events[e.robot_id].push_back(e);
-    };
-    event_reader = std::make_unique<dds::Reader<wire::RobotEvent>>(p, std::move(ec));
-    dds::ReaderCallbacks<wire::AgentStatus> sc;
-    sc.on_sample = [this](const wire::AgentStatus& s, const dds::SampleInfo&) {
-      std::lock_guard l(mu);
-      status[s.robot_id] = s;
-    };
-    status_reader = std::make_unique<dds::Reader<wire::AgentStatus>>(p, std::move(sc));
-    dds::ReaderCallbacks<wire::Telemetry> tc;
-    tc.on_sample = [this](const wire::Telemetry& t, const dds::SampleInfo&) {
-      std::lock_guard l(mu);
-      telemetry[t.robot_id].push_back(t);
-    };
-    telemetry_reader = std::make_unique<dds::Reader<wire::Telemetry>>(p, std::move(tc));
-    dds::ReaderCallbacks<wire::VirtualProximity> vc;
-    vc.on_sample = [this](const wire::VirtualProximity& v, const dds::SampleInfo&) {
-      std::lock_guard l(mu);
-      virtual_ir.push_back(v);
-    };
-    virtual_ir_reader = std::make_unique<dds::Reader<wire::VirtualProximity>>(p, std::move(vc));
+    using dds::testing::ReadUnderLock;
+    mocap_reader =
+        ReadUnderLock<wire::MocapPose>(p, mu, [this](const wire::MocapPose& m) { mocap[{m.subject, m.frame}] = m; });
+    event_reader =
+        ReadUnderLock<wire::RobotEvent>(p, mu, [this](const wire::RobotEvent& e) { events[e.robot_id].push_back(e); });
+    status_reader =
+        ReadUnderLock<wire::AgentStatus>(p, mu, [this](const wire::AgentStatus& s) { status[s.robot_id] = s; });
+    telemetry_reader =
+        ReadUnderLock<wire::Telemetry>(p, mu, [this](const wire::Telemetry& t) { telemetry[t.robot_id].push_back(t); });
+    virtual_ir_reader = ReadUnderLock<wire::VirtualProximity>(
+        p, mu, [this](const wire::VirtualProximity& v) { virtual_ir.push_back(v); });
   }
   // Waits until `pred()` (under the lock) or the timeout.
   template <typename F>

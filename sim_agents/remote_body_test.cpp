@@ -16,6 +16,7 @@
 #include "common/child_process.h"
 #include <gtest/gtest.h>
 
+#include "swarm_dds/dds_test_util.h"
 #include "swarm_dds/participant.h"
 
 namespace swarm::sim {
@@ -61,24 +62,13 @@ void ExpectRemoteBodyMoves(int domain, bool realtime) {
   std::map<std::string, std::vector<wire::MocapPose>> mocap;
   std::map<std::string, wire::AgentStatus> status;
   std::map<std::string, size_t> telemetry;
-  dds::ReaderCallbacks<wire::MocapPose> mc;
-  mc.on_sample = [&](const wire::MocapPose& m, const dds::SampleInfo&) {
-    std::lock_guard l(mu);
-    mocap[m.subject].push_back(m);
-  };
-  dds::Reader<wire::MocapPose> mocap_reader(*gs, std::move(mc));
-  dds::ReaderCallbacks<wire::AgentStatus> sc;
-  sc.on_sample = [&](const wire::AgentStatus& s, const dds::SampleInfo&) {
-    std::lock_guard l(mu);
-    status[s.robot_id] = s;
-  };
-  dds::Reader<wire::AgentStatus> status_reader(*gs, std::move(sc));
-  dds::ReaderCallbacks<wire::Telemetry> tc;
-  tc.on_sample = [&](const wire::Telemetry& t, const dds::SampleInfo&) {
-    std::lock_guard l(mu);
-    ++telemetry[t.robot_id];
-  };
-  dds::Reader<wire::Telemetry> telemetry_reader(*gs, std::move(tc));
+  using dds::testing::ReadUnderLock;
+  const auto mocap_reader =
+      ReadUnderLock<wire::MocapPose>(*gs, mu, [&](const wire::MocapPose& m) { mocap[m.subject].push_back(m); });
+  const auto status_reader =
+      ReadUnderLock<wire::AgentStatus>(*gs, mu, [&](const wire::AgentStatus& s) { status[s.robot_id] = s; });
+  const auto telemetry_reader =
+      ReadUnderLock<wire::Telemetry>(*gs, mu, [&](const wire::Telemetry& t) { ++telemetry[t.robot_id]; });
   dds::Writer<wire::TrialCommand> trial(*gs);
 
   std::vector<std::string> world_args = {SIM_AGENTS_EXE, "--spec", path, "--robots", "local1", "--remote", "remote1",

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -16,53 +17,28 @@ namespace swarm::dds::testing {
 // fails operator==. `i` varies the values.
 inline wire::Pose2D MakePose(int i) { return {1.25 + i, -2.5 - i, 0.75}; }
 
+// Every ControllerParams field off its default.
+inline wire::ControllerParams MakeControllerParams() {
+  return {.rho = 0.91, .dead_band_rad = 0.11, .step_lambda_m = 0.21, .step_min_m = 0.031, .step_max_m = 0.61,
+          .turn_rate_rad_s = 1.9, .speed_m_s = 0.13, .ir_threshold = 321, .debounce_ticks = 6,
+          .camera_timeout_ticks = 77, .detect_range_m = 0.041, .robot_radius_m = 0.036, .impact_range_m = 0.17,
+          .memory_time_s = 99.5, .repel_method = wire::RepelMethod::kSensorTable, .turn_back_jitter_rad = 0.44,
+          .random_range_width_rad = 1.33, .braitenberg_gain = 0.00031, .banned_repel_boundary = true,
+          .collision_offset = wire::CollisionOffset::kAppendix, .odometry = wire::OdometryMode::kEncoder,
+          .wheel_radius_m = 0.0211, .axle_m = 0.0544, .steps_per_rev = 1234,
+          .debounce_mode = wire::DebounceMode::kAppendix, .camera_none_robot = true,
+          .banned_turn = wire::BannedTurn::kTangent, .boundary_distance_m = 0.1, .repel_distance_m = 0.11,
+          .dead_end_escape = wire::DeadEndEscape::kRetreat, .escape_repels = 5, .escape_window_s = 12.5,
+          .escape_radius_m = 0.19, .escape_step_m = 0.42};
+}
+
 inline wire::TrialCommand MakeTrialCommand(int i = 0) {
-  wire::TrialCommand s;
-  s.trial_id = "trial-" + std::to_string(i);
-  s.action = wire::TrialAction::kStart;
-  s.seq = 7 + i;
-  s.t_ns = 1'700'000'000'123'456'789 + i;
-  wire::ControllerParams& p = s.params;
-  p.rho = 0.91;
-  p.dead_band_rad = 0.11;
-  p.step_lambda_m = 0.21;
-  p.step_min_m = 0.031;
-  p.step_max_m = 0.61;
-  p.turn_rate_rad_s = 1.9;
-  p.speed_m_s = 0.13;
-  p.ir_threshold = 321;
-  p.debounce_ticks = 6;
-  p.camera_timeout_ticks = 77;
-  p.detect_range_m = 0.041;
-  p.robot_radius_m = 0.036;
-  p.impact_range_m = 0.17;
-  p.memory_time_s = 99.5;
-  p.repel_method = wire::RepelMethod::kSensorTable;
-  p.turn_back_jitter_rad = 0.44;
-  p.random_range_width_rad = 1.33;
-  p.braitenberg_gain = 0.00031;
-  p.banned_repel_boundary = true;
-  p.collision_offset = wire::CollisionOffset::kAppendix;
-  p.odometry = wire::OdometryMode::kEncoder;
-  p.wheel_radius_m = 0.0211;
-  p.axle_m = 0.0544;
-  p.steps_per_rev = 1234;
-  p.debounce_mode = wire::DebounceMode::kAppendix;
-  p.camera_none_robot = true;
-  p.banned_turn = wire::BannedTurn::kTangent;
-  p.boundary_distance_m = 0.1;
-  p.repel_distance_m = 0.11;
-  p.dead_end_escape = wire::DeadEndEscape::kRetreat;
-  p.escape_repels = 5;
-  p.escape_window_s = 12.5;
-  p.escape_radius_m = 0.19;
-  p.escape_step_m = 0.42;
-  s.robot_ids = {"epuck-1", "epuck-2", "sim-3"};
-  s.seed = 0xdeadbeefcafe0000ULL + i;
-  s.duration_s = 300.5;
-  s.calibrations = {{"epuck-1", wire::OdometryMode::kTime, {0.81, 1.02, 0.013}},
-                    {"epuck-2", wire::OdometryMode::kEncoder, {0.99, 0.97, -0.021 - i}}};
-  return s;
+  return {.trial_id = "trial-" + std::to_string(i), .action = wire::TrialAction::kStart,
+          .seq = static_cast<uint32_t>(7 + i), .t_ns = 1'700'000'000'123'456'789 + i,
+          .params = MakeControllerParams(), .robot_ids = {"epuck-1", "epuck-2", "sim-3"},
+          .seed = 0xdeadbeefcafe0000ULL + i, .duration_s = 300.5,
+          .calibrations = {{"epuck-1", wire::OdometryMode::kTime, {0.81, 1.02, 0.013}},
+                           {"epuck-2", wire::OdometryMode::kEncoder, {0.99, 0.97, -0.021 - i}}}};
 }
 
 inline wire::AgentStatus MakeAgentStatus(int i = 0) {
@@ -82,8 +58,9 @@ inline wire::AgentStatus MakeAgentStatus(int i = 0) {
 }
 
 inline wire::Telemetry MakeTelemetry(int i = 0) {
-  return {.robot_id = "epuck-" + std::to_string(i % 5), .trial_id = "trial-t", .seq = static_cast<uint32_t>(1000 + i),
-          .t_ns = 123'456'789 + i, .pose = MakePose(i), .fsm_state = wire::FsmState::kRepelMove,
+  return {.robot_id = "epuck-" + std::to_string(i % 5), .trial_id = "trial-t",
+          .seq = static_cast<uint32_t>(1000 + i), .t_ns = 123'456'789 + i, .pose = MakePose(i),
+          .fsm_state = wire::FsmState::kRepelMove,
           .ir = {1, 2, 3, 4, 5, 6, 7, static_cast<uint16_t>(4000 + i % 10)}, .wheel_left_m_s = 0.051,
           .wheel_right_m_s = -0.052, .memory_size = 11, .memory_robot = 4, .memory_boundary = 7,
           .odom_distance_m = 12.75, .overruns = 3, .tick = static_cast<uint64_t>(98'765 + i)};
@@ -97,8 +74,9 @@ inline wire::RobotEvent MakeRobotEvent(int i = 0) {
 }
 
 inline wire::MocapPose MakeMocapPose(int i = 0) {
-  return {.subject = "epuck_marker_" + std::to_string(i), .frame = static_cast<uint64_t>(123'456 + i), .t_ns = 9'000'000'000 + i, .x_m = 1.5,
-          .y_m = -0.5, .z_m = 0.02, .qx = 0.1, .qy = 0.2, .qz = 0.3, .qw = 0.9, .occluded = true};
+  return {.subject = "epuck_marker_" + std::to_string(i), .frame = static_cast<uint64_t>(123'456 + i),
+          .t_ns = 9'000'000'000 + i, .x_m = 1.5, .y_m = -0.5, .z_m = 0.02, .qx = 0.1, .qy = 0.2, .qz = 0.3,
+          .qw = 0.9, .occluded = true};
 }
 
 inline wire::VirtualProximity MakeVirtualProximity(int i = 0) {
@@ -116,8 +94,8 @@ inline wire::BodySensors MakeBodySensors(int i = 0) {
 }
 
 inline wire::BodyCommand MakeBodyCommand(int i = 0) {
-  return {.robot_id = "sim-" + std::to_string(i), .tick = static_cast<uint64_t>(4243 + i), .wheel_left_m_s = 0.1, .wheel_right_m_s = -0.1,
-          .camera_request = true};
+  return {.robot_id = "sim-" + std::to_string(i), .tick = static_cast<uint64_t>(4243 + i), .wheel_left_m_s = 0.1,
+          .wheel_right_m_s = -0.1, .camera_request = true};
 }
 
 // Calls `fn(sample)` once per wire type with its Make*(i) sample, so every
@@ -199,5 +177,17 @@ class Collector {
   std::vector<LivelinessChange> liveliness_;
   Reader<T> reader_;  // last: destroyed first, so callbacks never see dead members
 };
+
+// A reader of T that hands each sample to `keep` under `mutex` (which guards
+// the test's own state).
+template <typename T, typename F>
+std::unique_ptr<Reader<T>> ReadUnderLock(Participant& participant, std::mutex& mutex, F keep) {
+  ReaderCallbacks<T> callbacks;
+  callbacks.on_sample = [&mutex, keep = std::move(keep)](const T& sample, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    keep(sample);
+  };
+  return std::make_unique<Reader<T>>(participant, std::move(callbacks));
+}
 
 }  // namespace swarm::dds::testing
