@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -145,12 +147,8 @@ TEST(CoverageTest, T95IsEmptyWhenNeverReached) {
 TEST(CoverageTest, BadOptionsNameTheField) {
   CoverageOptions o;
   o.cell_m = 0.0;
-  try {
-    CoverageGrid grid(ArenaPolygon::Rectangle(0, 0, 1, 1), o);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("coverage.cell_m"), std::string::npos);
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { CoverageGrid grid(ArenaPolygon::Rectangle(0, 0, 1, 1), o); }, "coverage.cell_m"));
   EXPECT_THROW(CoverageGrid(ArenaPolygon{}, CoverageOptions{}), std::invalid_argument);
 }
 
@@ -205,12 +203,8 @@ TEST(CoverageTest, HolesHaveAClearanceBandToo) {
 TEST(CoverageTest, ClearanceThatLeavesNothingThrows) {
   CoverageOptions o = Fine();
   o.wall_clearance_m = 0.3;
-  try {
-    CoverageGrid grid(ArenaPolygon::Rectangle(0, 0, 1.0, 0.5), o);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("wall_clearance_m"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { CoverageGrid grid(ArenaPolygon::Rectangle(0, 0, 1.0, 0.5), o); }, "wall_clearance_m"));
   o.wall_clearance_m = -0.01;
   EXPECT_THROW(CoverageGrid(ArenaPolygon::Rectangle(0, 0, 1.0, 0.5), o), std::invalid_argument);
 }

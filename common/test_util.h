@@ -1,5 +1,6 @@
 // Test-only helpers shared by every folder's tests: a fresh temporary
-// directory, the message of an exception, the parts a text lacks.
+// directory, the message of an exception and an assertion on it, the parts a
+// text lacks.
 #pragma once
 
 #include <unistd.h>
@@ -7,6 +8,9 @@
 #include <filesystem>
 #include <initializer_list>
 #include <string>
+#include <string_view>
+
+#include <gtest/gtest.h>
 
 namespace swarm::common::testing {
 
@@ -38,6 +42,19 @@ inline std::string MissingParts(const std::string& text, std::initializer_list<c
     if (text.find(p) == std::string::npos) missing += std::string(p) + "\n";
   }
   return missing;
+}
+
+// Success when `f()` throws an `E` whose what() contains `part`; the failure
+// says what it threw instead.
+template <typename E, typename F>
+::testing::AssertionResult ThrowsWith(F f, std::string_view part) {
+  try {
+    f();
+  } catch (const E& e) {
+    if (std::string_view(e.what()).find(part) != std::string_view::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "threw \"" << e.what() << "\", without \"" << part << "\"";
+  }
+  return ::testing::AssertionFailure() << "threw nothing (expected \"" << part << "\")";
 }
 
 }  // namespace swarm::common::testing

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 namespace swarm::sim {
 namespace {
 
@@ -29,19 +31,12 @@ TEST(Arena, ObstacleIsNotFreeSpace) {
 
 TEST(Arena, RejectsBadPolygons) {
   EXPECT_THROW(Arena({{0, 0}, {1, 0}}, {}), std::invalid_argument);
-  // A bow tie crosses itself.
-  try {
-    Arena({{0, 0}, {3, 0}, {3, 2}, {1, -1}}, {}, "arena");  // edges 0 and 2 cross
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("arena.outer: polygon crosses itself"), std::string::npos) << e.what();
-  }
-  try {
-    Arena({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{{0.5, 0.5}, {1.5, 0.5}, {1.5, 0.6}}}, "arena");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("arena.obstacles[0]"), std::string::npos) << e.what();
-  }
+  // A bow tie crosses itself (edges 0 and 2 cross).
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { Arena({{0, 0}, {3, 0}, {3, 2}, {1, -1}}, {}, "arena"); }, "arena.outer: polygon crosses itself"));
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { Arena({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{{0.5, 0.5}, {1.5, 0.5}, {1.5, 0.6}}}, "arena"); },
+      "arena.obstacles[0]"));
 }
 
 // Angle between the two converging walls of a dead end.

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 namespace swarm::common {
 namespace {
 
@@ -64,20 +66,10 @@ TEST(DdsCli, RejectsBadValues) {
 TEST(DdsCli, MakeParticipantOptionsNamesTheFlag) {
   DdsCliOptions o;
   o.dds = "rti";
-  try {
-    MakeParticipantOptions(o, "x");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--dds"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>([&] { MakeParticipantOptions(o, "x"); }, "--dds"));
   o.dds = "fastdds";
   o.domain = 500;
-  try {
-    MakeParticipantOptions(o, "x");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--domain"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>([&] { MakeParticipantOptions(o, "x"); }, "--domain"));
 }
 
 TEST(DdsCli, LogLevelOnly) {

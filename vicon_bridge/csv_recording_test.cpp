@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -91,12 +93,7 @@ TEST(CsvRecording, NexusTrajectoriesHaveNoRotation) {
 }
 
 void ExpectError(const std::string& text, const std::string& needle) {
-  try {
-    ParseViconCsv(text, "bad.csv");
-    FAIL() << "expected an error containing " << needle;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>([&] { ParseViconCsv(text, "bad.csv"); }, needle));
 }
 
 TEST(CsvRecording, ErrorsNameFileAndLine) {
@@ -120,12 +117,8 @@ TEST(CsvRecording, ErrorsNameFileAndLine) {
 }
 
 TEST(CsvRecording, MissingFileNamed) {
-  try {
-    ReadViconCsv("/nonexistent/x.csv");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.csv"), std::string::npos);
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { ReadViconCsv("/nonexistent/x.csv"); }, "/nonexistent/x.csv"));
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -120,12 +122,8 @@ TEST(PoseAssembler, SourceOccludedFlag) {
 TEST(PoseAssembler, BadRateRejectedNamingTheField) {
   PoseAssemblerOptions options;
   options.frame_rate_hz = 0;
-  try {
-    PoseAssembler a(options, {});
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("frame_rate_hz"), std::string::npos);
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { PoseAssembler a(options, {}); }, "frame_rate_hz"));
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,12 +35,7 @@ TEST(SubjectMap, EntriesRenameAndFilter) {
 
 TEST(SubjectMap, BadEntriesNameTheEntry) {
   SubjectMap map;
-  try {
-    map.AddEntry("epuck11");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("epuck11"), std::string::npos);
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>([&] { map.AddEntry("epuck11"); }, "epuck11"));
   EXPECT_THROW(map.AddEntry("=x"), std::invalid_argument);
   EXPECT_THROW(map.AddEntry("x="), std::invalid_argument);
   map.AddEntry("a=robot");

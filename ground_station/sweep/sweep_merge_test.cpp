@@ -150,20 +150,10 @@ TEST(SweepMerge, AShardDirectoryRefusesAnotherShardOrSpec) {
   o.reps = 1;
   RunSweep(sweep, o, p);
   o.shard = Shard{2, 3};
-  try {
-    RunSweep(sweep, o, p);
-    ADD_FAILURE();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("shard 2/3 is not 1/3"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>([&] { RunSweep(sweep, o, p); }, "shard 2/3 is not 1/3"));
   const SweepSpec other = ParseSweepSpec(std::string(kSpec) + "# edited\n", "shards.yaml");
   o.shard = Shard{1, 3};
-  try {
-    RunSweep(other, o, p);
-    ADD_FAILURE();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("use another --out"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>([&] { RunSweep(other, o, p); }, "use another --out"));
   // A whole sweep's directory resumes after a spec edit, with a warning.
   const fs::path whole = TempDir("claim_whole");
   o = Options(whole);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 #include <numbers>
 #include <stdexcept>
 
@@ -138,12 +140,8 @@ TEST(EpuckSpiBody, AFailedProbeRestartsTheRecoveryCount) {
   EXPECT_THROW(rig.body->Exchange(Forward(0.1)), std::runtime_error);
   EXPECT_THROW(rig.body->Exchange(Forward(0.1)), std::runtime_error);  // probe ok 1/2
   rig.dspic->FailNext(1);
-  try {
-    rig.body->Exchange(Forward(0.1));  // probe fails: back to 0/2
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("still faulted"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>(
+      [&] { rig.body->Exchange(Forward(0.1)); }, "still faulted"));  // probe fails: back to 0/2
   EXPECT_THROW(rig.body->Exchange(Forward(0.1)), std::runtime_error);  // 1/2
   EXPECT_NO_THROW(rig.body->Exchange(Forward(0.1)));                   // 2/2
 }
@@ -151,12 +149,7 @@ TEST(EpuckSpiBody, AFailedProbeRestartsTheRecoveryCount) {
 TEST(EpuckSpiBody, ABusFloatingHighIsAFault) {
   Rig rig;
   rig.dspic->FloatNext(1);
-  try {
-    rig.body->Exchange(Forward(0.1));
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("0xFFFF"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>([&] { rig.body->Exchange(Forward(0.1)); }, "0xFFFF"));
   EXPECT_TRUE(rig.body->faulted());
 }
 
@@ -207,12 +200,7 @@ TEST(MakeEpuckSpiBody, DryRunWithTheFakeDspic) {
 TEST(MakeEpuckSpiBody, RealDeviceErrorsNameTheDevice) {
   BodyContext context;
   context.options = {{"spi_device", "/dev/spidev-missing.3"}, {"camera", "off"}};
-  try {
-    MakeEpuckSpiBody(context);
-    FAIL();
-  } catch (const spi::SpiError& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/spidev-missing.3"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<spi::SpiError>([&] { MakeEpuckSpiBody(context); }, "/dev/spidev-missing.3"));
 }
 
 TEST(MakeEpuckSpiBody, UnknownOptionsAndBadConfigFilesAreErrors) {
@@ -221,12 +209,8 @@ TEST(MakeEpuckSpiBody, UnknownOptionsAndBadConfigFilesAreErrors) {
   EXPECT_THROW(MakeEpuckSpiBody(context), std::invalid_argument);
   context.options = {};
   context.config_file = "/nonexistent/epuck.yaml";
-  try {
-    MakeEpuckSpiBody(context);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/epuck.yaml"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { MakeEpuckSpiBody(context); }, "/nonexistent/epuck.yaml"));
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_util.h"
+
 namespace swarm::body::i2c {
 namespace {
 
@@ -87,12 +89,7 @@ TEST(I2cCodec, ShortReadWithAValidChecksumIsStillRejected) {
   SensorPacket p{};
   for (std::size_t i = 20; i < p.size(); ++i) p[i] = 0xFF;
   ASSERT_EQ(p[47], XorChecksum(p.data(), 47));
-  try {
-    DecodeSensors(p);
-    FAIL();
-  } catch (const I2cError& e) {
-    EXPECT_NE(std::string(e.what()).find("short read"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<I2cError>([&] { DecodeSensors(p); }, "short read"));
   SensorPacket q{};
   q[6] = 0x00, q[7] = 0x10;  // proximity[3] = 4096
   q[47] = XorChecksum(q.data(), 47);

@@ -4,6 +4,8 @@
 #include "robot_agent/body/pipuck_body.h"
 
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
@@ -79,12 +81,7 @@ void ExpectFaultAndRecovery(I2cFault fault, const char* needle) {
   r.body->Exchange(Forward());
   for (int tick = 1; tick < 5; ++tick) r.body->Exchange(Forward());
   r.fake->Inject(fault, 1);
-  try {
-    r.body->Exchange(Forward());
-    FAIL() << needle;
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>([&] { r.body->Exchange(Forward()); }, needle));
   EXPECT_TRUE(r.body->faulted());
   EXPECT_EQ(r.fake->last_command().left_steps_s, 0) << "stop sent right after the fault";
   const int transfers = r.fake->transfers();
@@ -146,12 +143,9 @@ TEST(PipuckConfig, ReadsKeysAndRejectsBadOnes) {
   EXPECT_EQ(c.i2c.path, "/dev/i2c-4");
   EXPECT_EQ(c.i2c.timeout_ms, 30);
   EXPECT_EQ(c.sensor_period_ticks, 10);
-  try {
-    ParsePipuckConfig(YAML::Load("i2c:\n  sensor_period_ticks: 20\n"), "robot.yaml");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("fault.retry_interval_ticks"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { ParsePipuckConfig(YAML::Load("i2c:\n  sensor_period_ticks: 20\n"), "robot.yaml"); },
+      "fault.retry_interval_ticks"));
   EXPECT_THROW(ParsePipuckConfig(YAML::Load("i2c: {bus: 3}\n"), "robot.yaml"), std::invalid_argument);
   EXPECT_THROW(ParsePipuckConfig(YAML::Load("i2c: {address: 200}\n"), "robot.yaml"), std::invalid_argument);
 }
@@ -164,12 +158,8 @@ TEST(MakePipuckBody, DryRunAndDeviceErrors) {
   EXPECT_FALSE(body->has_camera());
   EXPECT_NO_THROW(body->Exchange({}));
   ctx.options = {{"i2c_device", "/dev/i2c-does-not-exist"}, {"camera", "off"}};
-  try {
-    MakePipuckBody(ctx);
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/i2c-does-not-exist: cannot open"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::exception>(
+      [&] { MakePipuckBody(ctx); }, "/dev/i2c-does-not-exist: cannot open"));
   ctx.options = {{"i2c_device", "/dev/null"}, {"camera", "off"}};
   EXPECT_THROW(MakePipuckBody(ctx), std::exception);  // not an I2C adapter
   ctx.options = {{"warp", "9"}};

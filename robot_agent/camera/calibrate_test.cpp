@@ -1,6 +1,8 @@
 #include "robot_agent/camera/calibrate.h"
 
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
 #include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -101,30 +103,18 @@ TEST_F(CalibrateTest, CommandWritesALoadableCameraSection) {
 }
 
 TEST_F(CalibrateTest, BadFoldersGiveClearErrors) {
-  try {
-    LoadLabelledFolder(dir_.string());  // sub-folders empty
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("robot: no image files"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { LoadLabelledFolder(dir_.string()); }, "robot: no image files"));  // sub-folders empty
   for (const char* sub : {"robot", "boundary"}) {
     ASSERT_TRUE(cv::imwrite((dir_ / sub / "ok.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(1, 2, 3))));
   }
   fs::remove_all(dir_ / "neither");
-  try {
-    LoadLabelledFolder(dir_.string());
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("neither: missing"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { LoadLabelledFolder(dir_.string()); }, "neither: missing"));
   fs::create_directories(dir_ / "neither");
   std::ofstream(dir_ / "neither" / "broken.png") << "not a png";
-  try {
-    LoadLabelledFolder(dir_.string());
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("broken.png: cannot decode"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { LoadLabelledFolder(dir_.string()); }, "broken.png: cannot decode"));
   CalibrateCameraOptions options;
   options.frames_dir = (dir_ / "nope").string();
   options.log_level = "off";

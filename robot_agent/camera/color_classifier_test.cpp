@@ -1,6 +1,8 @@
 #include "robot_agent/camera/color_classifier.h"
 
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
 #include <opencv2/imgproc.hpp>
 
 #include <stdexcept>
@@ -92,12 +94,8 @@ TEST(ColorClassifier, RejectsBadFramesAndConfigs) {
   EXPECT_THROW(classifier.Classify(cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
   ClassifierConfig bad;
   bad.robot.sat_min_frac = 1.5;
-  try {
-    ColorClassifier c(bad);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("camera.robot.sat_min_frac"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::invalid_argument>(
+      [&] { ColorClassifier c(bad); }, "camera.robot.sat_min_frac"));
   bad = {};
   bad.boundary.hue_max_deg = 400;
   EXPECT_THROW(ColorClassifier{bad}, std::invalid_argument);

@@ -3,6 +3,8 @@
 #include "robot_agent/camera/v4l2_capture.h"
 
 #include <gtest/gtest.h>
+
+#include "common/test_util.h"
 #include <linux/videodev2.h>
 
 #include <cerrno>
@@ -106,12 +108,8 @@ TEST(V4l2Capture, RefusesDevicesWithoutCaptureOrStreaming) {
   EXPECT_THROW(V4l2Capture(Config(), out), std::runtime_error);
   o.capabilities = V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_READWRITE;
   FakeV4l2Device read_only(o, nullptr);
-  try {
-    V4l2Capture cap(Config(), read_only);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no streaming I/O"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>(
+      [&] { V4l2Capture cap(Config(), read_only); }, "no streaming I/O"));
   EXPECT_EQ(read_only.open_fds(), 0);
 }
 
@@ -120,12 +118,8 @@ TEST(V4l2Capture, RefusesDevicesWithoutCaptureOrStreaming) {
 TEST(V4l2Capture, FailedSetupUndoesItself) {
   FakeV4l2Device dev({}, nullptr);
   dev.FailNext(VIDIOC_STREAMON, EIO);
-  try {
-    V4l2Capture cap(Config(), dev);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("VIDIOC_STREAMON: Input/output error"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>(
+      [&] { V4l2Capture cap(Config(), dev); }, "VIDIOC_STREAMON: Input/output error"));
   EXPECT_EQ(dev.mappings(), 0);
   EXPECT_EQ(dev.open_fds(), 0);
 }
