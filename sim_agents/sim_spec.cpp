@@ -66,7 +66,9 @@ Arena BuildArena(const ArenaSpec& spec) {
         const Arena de = Arena::DeadEndCorner(spec.theta_rad, spec.wall_length_m, spec.back_m);
         return Arena(de.outer(), std::move(obstacles), "arena");
       }
-      if (!(spec.theta_rad >= 0.0 && spec.theta_rad < kPi)) Fail("arena.theta_deg", RadToDeg(spec.theta_rad), "must be in [0, 180)");
+      if (!(spec.theta_rad >= 0.0 && spec.theta_rad < kPi)) {
+        Fail("arena.theta_deg", RadToDeg(spec.theta_rad), "must be in [0, 180)");
+      }
       Positive("arena.mouth_width_m", spec.mouth_width_m);
       Positive("arena.depth_m", spec.depth_m);
       Positive("arena.entry_length_m", spec.entry_length_m);

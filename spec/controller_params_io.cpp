@@ -106,7 +106,9 @@ std::string FieldValue(const controller::ParamField& f, const wire::ControllerPa
 
 std::vector<std::pair<std::string, std::string>> ControllerParamsFields(const wire::ControllerParams& p) {
   std::vector<std::pair<std::string, std::string>> fields;
-  for (const controller::ParamField& f : controller::ControllerParamFields()) fields.emplace_back(f.name, FieldValue(f, p));
+  for (const controller::ParamField& f : controller::ControllerParamFields()) {
+    fields.emplace_back(f.name, FieldValue(f, p));
+  }
   return fields;
 }
 

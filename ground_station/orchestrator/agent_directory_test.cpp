@@ -23,6 +23,11 @@ wire::AgentStatus Instance(const std::string& id, uint64_t instance_id) {
   return s;
 }
 
+// `d` sees one agent per (robot id, host), at time 1.
+void SeeAgents(AgentDirectory& d, std::initializer_list<std::pair<const char*, const char*>> id_host) {
+  for (const auto& [id, host] : id_host) d.OnStatus(Status(id, host), 1);
+}
+
 spec::TrialSpec Spec() {
   return spec::ParseTrialSpec(
       "trial: t\n"
@@ -111,8 +116,7 @@ TEST(AgentDirectory, TwoLiveAgentsWithOneIdConflict) {
 
 TEST(PlanSlots, FillsAutoSlotsWithAgentsOrSims) {
   AgentDirectory d;
-  d.OnStatus(Status("real1", "e1"), 1);
-  d.OnStatus(Status("auto1", "e2"), 1);
+  SeeAgents(d, {{"real1", "e1"}, {"auto1", "e2"}});
   const SlotPlan plan = PlanSlots(Spec(), d.Snapshot());
   EXPECT_TRUE(plan.errors.empty());
   EXPECT_EQ(plan.agent_ids, (std::vector<std::string>{"real1", "auto1"}));
@@ -152,8 +156,7 @@ TEST(PlanSlots, DuplicateIdFaultAndClaimedSimSlotAreErrors) {
 
 TEST(PlanSlots, UnnamedAgentsAreWarnings) {
   AgentDirectory d;
-  d.OnStatus(Status("real1", "e1"), 1);
-  d.OnStatus(Status("stranger", "e7"), 1);
+  SeeAgents(d, {{"real1", "e1"}, {"stranger", "e7"}});
   const SlotPlan plan = PlanSlots(Spec(), d.Snapshot());
   EXPECT_TRUE(plan.errors.empty());
   ASSERT_EQ(plan.warnings.size(), 1u);
