@@ -75,7 +75,8 @@
   F(uint16_t, escape_repels, 3)                     /* retreat: repels that make a dead end */ \
   F(double, escape_window_s, 10.0)                  /* retreat: ... within this time */        \
   F(double, escape_radius_m, 0.15)                  /* retreat: ... within this distance */    \
-  F(double, escape_step_m, 0.30)                    /* retreat: the step out */
+  F(double, escape_step_m, 0.30)                    /* retreat: the step out */                \
+  F(bool, heading_side_repel, false)                /* Figure 2-2: no repel at >= 90 deg */
 
 // A robot's odometry calibration (`swarm-gs calibrate`), neutral 1, 1, 0.
 #define SWARM_FIELDS_OdometryCalibration(F)                                          \

@@ -29,7 +29,7 @@ inline wire::ControllerParams MakeControllerParams() {
           .debounce_mode = wire::DebounceMode::kAppendix, .camera_none_robot = true,
           .banned_turn = wire::BannedTurn::kTangent, .boundary_distance_m = 0.1, .repel_distance_m = 0.11,
           .dead_end_escape = wire::DeadEndEscape::kRetreat, .escape_repels = 5, .escape_window_s = 12.5,
-          .escape_radius_m = 0.19, .escape_step_m = 0.42};
+          .escape_radius_m = 0.19, .escape_step_m = 0.42, .heading_side_repel = true};
 }
 
 inline wire::TrialCommand MakeTrialCommand(int i = 0) {

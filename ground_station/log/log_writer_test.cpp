@@ -171,7 +171,7 @@ TEST(LogWriter, RoundTripsEveryTopic) {
   EXPECT_DOUBLE_EQ(trial->x_max_m, 1.5);
   EXPECT_DOUBLE_EQ(*trial->stop_coverage, 0.95);
   EXPECT_NE(trial->params_json.find("\"memory_time_s\":120"), std::string::npos);
-  EXPECT_EQ(reader.Count("trial_params"), 34);  // one row per ControllerParams field
+  EXPECT_EQ(reader.Count("trial_params"), 35);  // one row per ControllerParams field
 
   const analysis::ArenaPolygon arena = reader.Arena();
   ASSERT_EQ(arena.vertices.size(), 4u);

@@ -107,6 +107,7 @@ constexpr ParamField kFields[] = {
     Real<&P::escape_window_s>("escape_window_s", "escape_window", U::kSecond, 0.01, 1e4, kPositive),
     Real<&P::escape_radius_m>("escape_radius_m", "escape_radius", U::kMetre, 0.0, 5.0, kNonNegative),
     Real<&P::escape_step_m>("escape_step_m", "escape_step", U::kMetre, 1e-3, 10.0, kPositive),
+    Bool<&P::heading_side_repel>("heading_side_repel"),
 };
 
 }  // namespace

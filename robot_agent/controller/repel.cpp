@@ -45,7 +45,8 @@ double BannedRepelTurnRad(wire::BannedTurn rule, double bearing_rad) {
 }
 
 bool RepelsObstacleAt(const wire::ControllerParams& params, int sensor) {
-  return params.repel_method != wire::RepelMethod::kHeading || std::abs(FaceTurnRad(sensor)) < kPi / 2.0 - 1e-9;
+  return params.repel_method != wire::RepelMethod::kHeading || params.heading_side_repel ||
+         std::abs(FaceTurnRad(sensor)) < kPi / 2.0 - 1e-9;
 }
 
 double SensorTableTurnRad(int sensor) {

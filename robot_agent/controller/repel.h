@@ -54,7 +54,8 @@ double ObstacleRepelTurnRad(const wire::ControllerParams& params, int sensor, Rn
 // (Figure 2-2: "When alpha is large than 90 degrees (absolute value), meaning
 // the robot is not going towards the boundary, no repelling behaviour will be
 // activated"): false for kHeading and a sensor whose face turn is >= 90 deg
-// (IR2, IR5); true otherwise.
+// (IR2, IR5), unless params.heading_side_repel (the rule before Figure 2-2
+// was followed: every confirmed detection repels); true otherwise.
 bool RepelsObstacleAt(const wire::ControllerParams& params, int sensor);
 
 // Braitenberg repel (thesis Figure 2-3; weights of appendix 8.1's

@@ -65,6 +65,15 @@ TEST(HeadingConcerningRepel, OnlyWithinNinetyDegreesOfTheHeading) {
   for (const int s : {0, 1, 2, 5, 6, 7}) EXPECT_TRUE(RepelsObstacleAt(p, s)) << s;
 }
 
+// heading_side_repel: the rule before Figure 2-2 was followed, kept to
+// measure what the rule changes (experiments/fig4_2_side.yaml).
+TEST(HeadingConcerningRepel, SideRepelSelectsEveryDetection) {
+  wire::ControllerParams p;
+  p.repel_method = wire::RepelMethod::kHeading;
+  p.heading_side_repel = true;
+  for (const int s : {0, 1, 2, 5, 6, 7}) EXPECT_TRUE(RepelsObstacleAt(p, s)) << s;
+}
+
 TEST(SensorTable, Appendix8_1RepelGeneral) {
   EXPECT_NEAR(SensorTableTurnRad(0), DegToRad(-90.0), 1e-15);
   EXPECT_NEAR(SensorTableTurnRad(1), DegToRad(-120.0), 1e-15);

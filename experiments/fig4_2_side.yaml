@@ -1,0 +1,24 @@
+# Thesis Figure 4-2 (two robots, 0.75 m x 1 m, 5 minutes): heading-concerning repel
+# with and without Figure 2-2's rule that a detection at >= 90 deg from the
+# heading (IR2, IR5) is not repelled (controller.heading_side_repel), beside
+# turning back: isolates what that rule changes in the figure's comparison.
+# Same seed and reps as fig4_2.yaml, so its rows are this sweep's rows.
+#   swarm-gs sweep experiments/fig4_2_side.yaml --out experiments/results/fig4_2_side
+trial: fig4_2_side
+arena: {shape: rectangle, width_m: 0.75, height_m: 1.0}
+robots:
+  - {id: epuck1, mode: sim}
+  - {id: epuck2, mode: sim}
+mocap: {source: sim, rate_hz: 20}
+stop:
+  duration_s: 300
+sim:
+  time_factor: max
+  seed: 46
+  errors: default
+sweep:
+  metric: coverage
+  reps: 20
+  grid:
+    controller.repel: [turn_back, heading]
+    controller.heading_side_repel: [false, true]
