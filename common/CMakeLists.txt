@@ -24,6 +24,12 @@ if(TARGET swarm_common_test)
   target_compile_definitions(swarm_common_test PRIVATE
     SHUTDOWN_DEADLINE_CHILD="$<TARGET_FILE:shutdown_deadline_child>")
   add_dependencies(swarm_common_test shutdown_deadline_child)
+  # Under qemu-user (cross builds) a test cannot start another target program
+  # (no binfmt handler in a container) nor see a failed exec (qemu runs
+  # posix_spawn's vfork as a fork): those tests skip there, saying so.
+  if(CMAKE_CROSSCOMPILING)
+    target_compile_definitions(swarm_common_test PRIVATE SWARM_TEST_UNDER_QEMU_USER=1)
+  endif()
 endif()
 
 # swarm_build_version: BuildVersion() (build_version.h), regenerated at every

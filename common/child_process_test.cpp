@@ -51,6 +51,9 @@ TEST(ChildProcess, OutputGoesToTheFile) {
 }
 
 TEST(ChildProcess, AMissingProgramThrowsNamingIt) {
+#ifdef SWARM_TEST_UNDER_QEMU_USER
+  GTEST_SKIP() << "qemu-user runs posix_spawn's vfork as a fork: a failed exec is not seen";
+#endif
   try {
     SpawnChild({"/nonexistent/program"});
     FAIL() << "no exception";

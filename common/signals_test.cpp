@@ -67,7 +67,15 @@ struct DeadlineChild {
   ~DeadlineChild() { KillChild(pid); }
 };
 
+// The deadline tests start shutdown_deadline_child, a target program.
+#ifdef SWARM_TEST_UNDER_QEMU_USER
+#define SKIP_UNDER_QEMU_USER() GTEST_SKIP() << "qemu-user: no binfmt handler here to start a target program"
+#else
+#define SKIP_UNDER_QEMU_USER() (void)0
+#endif
+
 TEST(ShutdownDeadline, AStuckProcessFlushesAndExitsWith124) {
+  SKIP_UNDER_QEMU_USER();
   DeadlineChild child("stuck");
   ASSERT_TRUE(WaitForFileText(child.out, "ready", 10s)) << ReadWholeFile(child.out);
   const auto t0 = std::chrono::steady_clock::now();
@@ -85,6 +93,7 @@ TEST(ShutdownDeadline, AStuckProcessFlushesAndExitsWith124) {
 }
 
 TEST(ShutdownDeadline, AnOrderlyStopIsNotCut) {
+  SKIP_UNDER_QEMU_USER();
   DeadlineChild child("orderly");
   ASSERT_TRUE(WaitForFileText(child.out, "ready", 10s)) << ReadWholeFile(child.out);
   const ChildExit e = StopChild(child.pid, SIGINT, 10s);
