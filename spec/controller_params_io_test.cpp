@@ -13,7 +13,7 @@ namespace {
 
 TEST(ControllerParamsIo, EveryFieldNamedOnceInSiUnits) {
   const auto fields = ControllerParamsFields(wire::ControllerParams{});
-  EXPECT_EQ(fields.size(), 34u);
+  EXPECT_EQ(fields.size(), 35u);
   EXPECT_EQ(fields[0].first, "rho");
   EXPECT_EQ(fields[0].second, "0.97");
   bool seen_repel = false;
