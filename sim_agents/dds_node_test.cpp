@@ -307,9 +307,15 @@ TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
   wire::TrialCommand start{.trial_id = "exe_test", .action = wire::TrialAction::kStart, .seq = 1,
       .robot_ids = {"s1", "s2"}, .seed = 3};
   obs.trial.Write(start);
+  // Mocap is best effort: at --speed max a loaded machine drops some frames,
+  // so the test asks for ten of s1's, not particular ones.
+  auto s1_mocap_frames = [&] {
+    size_t n = 0;
+    for (auto it = obs.mocap.lower_bound({"s1", 0}); it != obs.mocap.end() && it->first.first == "s1"; ++it) ++n;
+    return n;
+  };
   EXPECT_TRUE(obs.WaitFor([&] {
-    return obs.telemetry["s1"].size() > 20 && obs.telemetry["s2"].size() > 20 &&
-           obs.mocap.count(std::make_pair(std::string("s1"), uint64_t{10})) == 1;
+    return obs.telemetry["s1"].size() > 20 && obs.telemetry["s2"].size() > 20 && s1_mocap_frames() >= 10;
   }));
   start.action = wire::TrialAction::kStop;
   start.seq = 2;
@@ -318,9 +324,14 @@ TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
   const common::ChildExit exit = common::StopChild(pid, SIGTERM, 5s);
   EXPECT_EQ(exit.ShellCode(), 0) << exit.Describe();
   {
+    // s1's first frame received is where the spec put it, give or take what
+    // it can have driven since (0.1 m/s, 50 Hz frames of trial time).
     std::lock_guard l(obs.mu);
-    const auto key = std::make_pair(std::string("s1"), uint64_t{0});
-    EXPECT_DOUBLE_EQ(obs.mocap[key].x_m, 0.3);
+    const auto first = obs.mocap.lower_bound({"s1", 0});
+    ASSERT_TRUE(first != obs.mocap.end() && first->first.first == "s1");
+    const double t_s = static_cast<double>(first->first.second) / 50.0;
+    EXPECT_NEAR(first->second.x_m, 0.3, 0.1 * t_s + 1e-9) << "frame " << first->first.second;
+    EXPECT_NEAR(first->second.y_m, 0.3, 0.1 * t_s + 1e-9) << "frame " << first->first.second;
   }
 }
 
