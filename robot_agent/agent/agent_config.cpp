@@ -1,8 +1,11 @@
 #include "robot_agent/agent/agent_config.h"
 
 #include <stdexcept>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
+
+#include "robot_agent/agent/loop_priority.h"
 
 namespace swarm::agent {
 
@@ -40,9 +43,9 @@ AgentConfig LoadAgentConfig(const std::string& path) {
         }
       } else if (key == "loop_priority") {
         config.loop_priority = v.as<int>();
-        if (config.loop_priority < 0 || config.loop_priority > 99) {
+        if (config.loop_priority < 0 || config.loop_priority > kMaxLoopPriority) {
           throw std::invalid_argument(where(v, key) + " = " + v.as<std::string>() +
-                                      ": must be 0 (normal) or 1..99 (SCHED_FIFO)");
+                                      ": must be 0 (normal) or 1.." + std::to_string(kMaxLoopPriority) + " (SCHED_FIFO)");
         }
       } else {
         throw std::invalid_argument(where(kv.first, key) +
