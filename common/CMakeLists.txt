@@ -14,6 +14,7 @@ target_include_directories(swarm_json PUBLIC ${PROJECT_SOURCE_DIR})
 
 swarm_add_test(swarm_common_test
   SOURCES logging_test.cpp signals_test.cpp clock_test.cpp json_writer_test.cpp child_process_test.cpp
+          strings_test.cpp
   LIBS swarm_common swarm_json
   LABELS common)
 if(TARGET swarm_common_test)

@@ -6,12 +6,13 @@
 
 namespace swarm::common {
 
-// "a,b,c"; empty for no items (the log's comma-separated id lists).
+// "a,b,c"; empty for no items; an empty item keeps its place ("a,,c"): the
+// log's comma-separated id lists and the sweep's CSV rows.
 inline std::string JoinWithCommas(const std::vector<std::string>& items) {
   std::string out;
-  for (const auto& s : items) {
-    if (!out.empty()) out += ',';
-    out += s;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (i != 0) out += ',';
+    out += items[i];
   }
   return out;
 }

@@ -40,8 +40,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kPoll = std::chrono::milliseconds(50);
 
-std::string Join(const std::vector<std::string>& v) { return common::JoinWithCommas(v); }
-
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 analysis::ArenaPolygon ToAnalysisArena(const spec::Arena& arena) {
@@ -98,7 +96,7 @@ std::vector<std::string> SimAgentsArgs(const std::string& spec_file, const std::
                                        const std::string& speed, const std::string& vendor, int domain,
                                        const std::string& dds_config, const std::string& log_level,
                                        const std::string& security_dir) {
-  std::vector<std::string> args = {"--spec", spec_file, "--robots", Join(robot_ids)};
+  std::vector<std::string> args = {"--spec", spec_file, "--robots", common::JoinWithCommas(robot_ids)};
   if (!speed.empty()) {
     args.push_back("--speed");
     args.push_back(speed);
@@ -230,8 +228,8 @@ class TrialRun {
       EndWith("refused", false);
       return Fail(kExitAgents, plan_.errors.back());
     }
-    spdlog::info("slots: {} agent(s) [{}], {} simulated [{}]", plan_.agent_ids.size(), Join(plan_.agent_ids),
-                 plan_.sim_ids.size(), Join(plan_.sim_ids));
+    spdlog::info("slots: {} agent(s) [{}], {} simulated [{}]", plan_.agent_ids.size(),
+                 common::JoinWithCommas(plan_.agent_ids), plan_.sim_ids.size(), common::JoinWithCommas(plan_.sim_ids));
     return true;
   }
 
@@ -240,7 +238,8 @@ class TrialRun {
     if (plan_.sim_ids.empty()) return true;
     // With real robots in the trial the world must run in real time.
     if (!plan_.agent_ids.empty() && spec_.sim.speed != 1.0) {
-      spdlog::warn("mixed trial (agents {}): the sim runs at speed 1, not the spec's {}", Join(plan_.agent_ids),
+      spdlog::warn("mixed trial (agents {}): the sim runs at speed 1, not the spec's {}",
+                   common::JoinWithCommas(plan_.agent_ids),
                    spec_.sim.speed > 0 ? spec::JsonNumber(spec_.sim.speed) : std::string("max"));
     }
     std::string sim_identity;
@@ -278,7 +277,8 @@ class TrialRun {
     const std::string how = died ? sim->exit_description() : "still running";
     if (stop_requested_()) return Interrupted(false);
     EndWith("error", false);
-    return Fail(kExitSimAgents, "sim agents [" + Join(plan_.sim_ids) + "] did not appear on the wire within " +
+    return Fail(kExitSimAgents, "sim agents [" + common::JoinWithCommas(plan_.sim_ids) +
+                                    "] did not appear on the wire within " +
                                     spec::JsonNumber(options_.sim_start_timeout_s) + " s (sim_agents " + how +
                                     "; see " + so.output_file + ")");
   }
@@ -513,7 +513,7 @@ class TrialRun {
         if (sim_exit_.empty()) sim_exit_ = how + (quick_death ? " at once, as a stand-in" : "");
         continue;
       }
-      spdlog::warn("sim_agents [{}] {}: a new process takes its robots over", Join(ids), how);
+      spdlog::warn("sim_agents [{}] {}: a new process takes its robots over", common::JoinWithCommas(ids), how);
       std::vector<StandInRequest> requests;
       for (const std::string& id : ids) requests.push_back({id, subject_[id], SlotSubject(id), false, "SIM"});
       StartStandIns(requests, "sim_agents died", "sim_agents " + how);  // may grow sims_
@@ -557,7 +557,8 @@ class TrialRun {
     so.output_file = (fs::path(result_.run_dir) / ("sim_agents-handover-" + std::to_string(n) + ".log")).string();
     try {
       sim::WriteHandover(plan.handover, file);
-      spdlog::warn("hand-over {} ({}): [{}] to a sim stand-in: {}", n, why, Join(ids), CommandLine(so));
+      spdlog::warn("hand-over {} ({}): [{}] to a sim stand-in: {}", n, why, common::JoinWithCommas(ids),
+                   CommandLine(so));
       sims_.push_back(SimWorld{std::make_unique<SimProcess>(so), ids, so.output_file, false, true, Clock::now()});
     } catch (const std::exception& e) {
       spdlog::error("hand-over {}: {}", n, e.what());
@@ -632,7 +633,9 @@ class TrialRun {
           options_.finish_timeout_s, nullptr);
     }
     if (start_ns_ != 0) DrainEvents();
-    for (SimWorld& w : sims_) spdlog::info("sim_agents [{}]: {}", Join(w.robot_ids), w.process->Stop());
+    for (SimWorld& w : sims_) {
+      spdlog::info("sim_agents [{}]: {}", common::JoinWithCommas(w.robot_ids), w.process->Stop());
+    }
     writer_->MarkStop(recorder::RecorderNowNs(), stop_reason_);
     rec_.reset();  // recording ends here
     monitor_.store(nullptr);
@@ -654,9 +657,9 @@ class TrialRun {
     writer_->MarkMissingTrialStops(missing);
     if (!missing.empty()) {
       spdlog::warn("TRIAL_STOP not in the log after {} s from: {} (their last events may be missing)",
-                   bound.count() / 1000.0, Join(missing));
+                   bound.count() / 1000.0, common::JoinWithCommas(missing));
     }
-    if (!lost.empty()) spdlog::info("not waited for the TRIAL_STOP of lost robots: {}", Join(lost));
+    if (!lost.empty()) spdlog::info("not waited for the TRIAL_STOP of lost robots: {}", common::JoinWithCommas(lost));
   }
   static constexpr std::chrono::milliseconds kDrainBound{5000};
   static constexpr std::chrono::milliseconds kDrainBoundStopping{1000};

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/strings.h"
+
 namespace swarm::sweep {
 
 std::string TrialKey(const std::vector<std::string>& params, int rep) {
@@ -45,12 +47,6 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return out;
 }
 
-std::string Join(const std::vector<std::string>& cells) {
-  std::string s;
-  for (size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + cells[i];
-  return s;
-}
-
 bool ParseNumber(const std::string& s, double* out) {
   if (s.empty()) return false;
   char* end = nullptr;
@@ -75,7 +71,7 @@ std::string FormatRow(const ResultRow& row) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", row.trial_wall_s);
   cells.push_back(buf);
-  return Join(cells);
+  return common::JoinWithCommas(cells);
 }
 
 ResultsTable ReadResults(const std::filesystem::path& path, const std::vector<std::string>& param_columns,
@@ -87,7 +83,7 @@ ResultsTable ReadResults(const std::filesystem::path& path, const std::vector<st
   if (!in) return t;
   std::string line;
   if (!std::getline(in, line)) return t;
-  const std::string expected = Join(t.Header());
+  const std::string expected = common::JoinWithCommas(t.Header());
   if (SplitCsv(line) != t.Header()) {
     throw std::runtime_error(path.string() + ":1: the header '" + line + "' is not this sweep's ('" + expected +
                              "'): another sweep wrote it; use another --out or delete it");
@@ -129,7 +125,7 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& path, const ResultsTab
   {
     std::ofstream t(tmp, std::ios::trunc);
     if (!t) throw std::runtime_error(tmp.string() + ": cannot write");
-    t << Join(existing.Header()) << "\n";
+    t << common::JoinWithCommas(existing.Header()) << "\n";
     for (const ResultRow& r : existing.rows) t << FormatRow(r) << "\n";
     if (!t.flush()) throw std::runtime_error(tmp.string() + ": write failed");
   }
