@@ -10,7 +10,7 @@ add_library(swarm_vicon STATIC
   csv_recording.cpp
   csv_replay.cpp)
 target_compile_options(swarm_vicon PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_vicon PUBLIC swarm_wire PRIVATE yaml-cpp)
+target_link_libraries(swarm_vicon PUBLIC swarm_wire PRIVATE swarm_common yaml-cpp)
 
 # The pipelines (UDP socket, replay driver) without DDS.
 add_library(swarm_vicon_bridge STATIC bridge.cpp udp_receiver.cpp)

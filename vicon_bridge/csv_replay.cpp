@@ -7,6 +7,8 @@
 #include <string>
 #include <thread>
 
+#include "common/clock.h"
+
 namespace swarm::vicon {
 
 void ReplayOptions::Validate() const {
@@ -36,10 +38,8 @@ ReplayOptions ParseReplaySpeed(const std::string& text) {
 
 ReplayClock SteadyReplayClock() {
   ReplayClock clock;
-  clock.now_ns = [] {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  };
+  // MonotonicNowNs is CLOCK_MONOTONIC, the clock of steady_clock's epoch below.
+  clock.now_ns = common::MonotonicNowNs;
   clock.sleep_until = [](int64_t until_ns) {
     std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::nanoseconds(until_ns)));
   };

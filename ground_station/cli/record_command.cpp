@@ -42,7 +42,7 @@ class RecordRun {
     auto participant = dds::Participant::Create(common::MakeParticipantOptions(a_.dds, "swarm-gs"));
     {
       std::lock_guard<std::mutex> lock(m_);
-      if (!trial_.empty()) WriteTrialRow(nullptr, recorder::RecorderNowNs());
+      if (!trial_.empty()) WriteTrialRow(nullptr, common::RealtimeNowNs());
     }
     spdlog::info("recording domain {} ({}) into {}{}", a_.dds.domain, a_.dds.dds, path_,
                  a_.resume ? " (continued)" : "");
@@ -121,7 +121,7 @@ class RecordRun {
       // A trial already running (its ground station gone): the agents say which.
       const bool ours = robots_.empty() || std::count(robots_.begin(), robots_.end(), s.robot_id) > 0;
       if (trial_.empty() && s.state == wire::AgentState::kRunning && !s.trial_id.empty() && ours) {
-        Adopt(s.trial_id, recorder::RecorderNowNs());
+        Adopt(s.trial_id, common::RealtimeNowNs());
       }
     };
     obs.on_agent_lost = [this](const std::string& id) {
@@ -236,7 +236,7 @@ class RecordRun {
   int Finish(log::LogWriter& writer, const std::string& reason) {
     {
       std::lock_guard<std::mutex> lock(m_);
-      if (trial_written_ && !stop_marked_) writer.MarkStop(recorder::RecorderNowNs(), reason);
+      if (trial_written_ && !stop_marked_) writer.MarkStop(common::RealtimeNowNs(), reason);
       if (trial_.empty()) spdlog::warn("no trial seen: the log has no trial row");
       else if (!trial_written_) spdlog::warn("trial {}: no TrialCommand seen and no --spec: the log has no trial row", trial_);
     }

@@ -131,7 +131,7 @@ struct AgentsArgs {
 };
 
 void PrintAgents(const std::vector<orchestrator::AgentRecord>& agents) {
-  const int64_t now = recorder::RecorderNowNs();
+  const int64_t now = common::RealtimeNowNs();
   std::printf("%-16s %-5s %-11s %-9s %-18s %-12s %s\n", "ID", "KIND", "VENDOR", "STATE", "TRIAL", "LAST SEEN", "HOST");
   for (const orchestrator::AgentRecord& r : agents) {
     const wire::AgentStatus& s = r.status;
@@ -151,7 +151,7 @@ int Agents(AgentsArgs& a) {
   orchestrator::AgentDirectory directory;
   recorder::RecorderObservers obs;
   obs.on_status = [&](const wire::AgentStatus& s, const dds::SampleInfo& i) { directory.OnStatus(s, i.receive_ns); };
-  obs.on_agent_lost = [&](const std::string& id) { directory.OnLost(id, recorder::RecorderNowNs()); };
+  obs.on_agent_lost = [&](const std::string& id) { directory.OnLost(id, common::RealtimeNowNs()); };
   recorder::Recorder rec(*participant, nullptr, obs);
   if (!a.watch) {
     common::WaitForStop(std::chrono::milliseconds(static_cast<int64_t>(a.wait_s * 1000)));

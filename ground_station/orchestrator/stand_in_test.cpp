@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "common/clock.h"
 #include "ground_station/orchestrator/resume_state.h"
 #include "ground_station/log/log_reader.h"
 #include "ground_station/log/log_test_util.h"
@@ -105,7 +106,7 @@ class LostRobotRun {
     return false;
   }
   int64_t Kill(const std::string& id) {
-    const int64_t now = recorder::RecorderNowNs();
+    const int64_t now = common::RealtimeNowNs();
     ::kill(agents_.at(id)->pid(), SIGKILL);
     return now;
   }
@@ -302,7 +303,7 @@ void ExpectSimRestart(const std::string& vendor, int domain) {
     }
   }
   ASSERT_GT(sim, 0) << "the trial's sim_agents was not found";
-  const int64_t kill_ns = recorder::RecorderNowNs();
+  const int64_t kill_ns = common::RealtimeNowNs();
   ::kill(sim, SIGKILL);
   const RunResult r = run.Finish(60.0);
   ASSERT_EQ(r.exit_code, kExitOk) << r.message;

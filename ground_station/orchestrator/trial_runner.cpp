@@ -66,7 +66,7 @@ bool WaitFor(F done, double timeout_s, const std::function<bool()>& stop) {
 
 // Store the report's results in the log (metrics tables).
 void StoreResults(log::LogWriter& writer, const analysis::TrialAnalysis& a) {
-  const int64_t now = recorder::RecorderNowNs();
+  const int64_t now = common::RealtimeNowNs();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (a.coverage) {
     for (const analysis::CoveragePoint& p : a.coverage->series()) writer.WriteCoverage("report", p.t_s, p.coverage, now);
@@ -185,7 +185,7 @@ class TrialRun {
       writer_.reset();
       return Fail(kExitError, e.what());
     }
-    writer_->WriteTrial(spec::TrialInfoFromSpec(spec_, result_.trial_id), recorder::RecorderNowNs());
+    writer_->WriteTrial(spec::TrialInfoFromSpec(spec_, result_.trial_id), common::RealtimeNowNs());
     for (const spec::RobotSlot& slot : spec_.robots) writer_->WriteSlot(slot.id, slot.mode, slot.mocap_subject);
     {
       std::ofstream copy(fs::path(result_.run_dir) / "spec.yaml");
@@ -334,7 +334,7 @@ class TrialRun {
       }
       spdlog::warn("not READY within {} s:{}; starting anyway", options_.ready_timeout_s, missing);
     }
-    start_ns_ = recorder::RecorderNowNs();
+    start_ns_ = common::RealtimeNowNs();
     live_->Start(start_ns_);
     writer_->MarkStart(start_ns_);
     rec_->LogAgentLoss(start_ns_);
@@ -367,7 +367,7 @@ class TrialRun {
       HandleDeadSims();
       reason = StopReason(t_s, c, guard_s);
       if (Clock::now() - last_coverage_row >= std::chrono::seconds(1) || !reason.empty()) {
-        writer_->WriteCoverage("live", t_s, c, recorder::RecorderNowNs());
+        writer_->WriteCoverage("live", t_s, c, common::RealtimeNowNs());
         last_coverage_row = Clock::now();
       }
       if (Clock::now() - last_progress >= std::chrono::seconds(10)) {
@@ -414,7 +414,7 @@ class TrialRun {
     recorder::RecorderObservers obs;
     obs.on_status = [this](const wire::AgentStatus& s, const dds::SampleInfo& i) { directory_.OnStatus(s, i.receive_ns); };
     obs.on_agent_lost = [this](const std::string& id) {
-      directory_.OnLost(id, recorder::RecorderNowNs());
+      directory_.OnLost(id, common::RealtimeNowNs());
       std::lock_guard<std::mutex> lock(lost_mutex_);
       lost_now_.push_back(id);
     };
@@ -435,7 +435,7 @@ class TrialRun {
     c.trial_id = result_.trial_id;
     c.action = action;
     c.seq = ++seq_;
-    c.t_ns = recorder::RecorderNowNs();
+    c.t_ns = common::RealtimeNowNs();
     c.params = spec_.controller;
     c.robot_ids = robot_ids_;
     c.seed = spec_.sim.seed;
@@ -458,7 +458,7 @@ class TrialRun {
     // liveliness does not say so (observed with Fast DDS 2.9 for an agent
     // killed while streaming).
     constexpr int64_t kSilentNs = 2'000'000'000;
-    const int64_t now_ns = recorder::RecorderNowNs();
+    const int64_t now_ns = common::RealtimeNowNs();
     for (const auto& [id, last_ns] : live_->last_telemetry_recv_ns()) {
       // A stand-in on its way: silent until its process has joined.
       if (const auto g = standin_grace_ns_.find(id); g != standin_grace_ns_.end() && now_ns < g->second) continue;
@@ -528,7 +528,7 @@ class TrialRun {
       log::LogReader reader(result_.log_path);
       const double speed = all_sim_ ? spec_.sim.speed : 1.0;
       plan = PlanHandover(reader, result_.trial_id, requests, spec_.controller, spec_.sim.seed, handovers_,
-                          recorder::RecorderNowNs(), speed);
+                          common::RealtimeNowNs(), speed);
     } catch (const std::exception& e) {
       plan.problems.push_back(std::string("reading the log: ") + e.what());
     }
@@ -564,7 +564,7 @@ class TrialRun {
       spdlog::error("hand-over {}: {}", n, e.what());
       return;
     }
-    const int64_t now = recorder::RecorderNowNs();
+    const int64_t now = common::RealtimeNowNs();
     for (size_t i = 0; i < plan.handover.robots.size(); ++i) {
       const sim::StandIn& r = plan.handover.robots[i];
       subject_[r.robot_id] = r.mocap_subject;
@@ -636,7 +636,7 @@ class TrialRun {
     for (SimWorld& w : sims_) {
       spdlog::info("sim_agents [{}]: {}", common::JoinWithCommas(w.robot_ids), w.process->Stop());
     }
-    writer_->MarkStop(recorder::RecorderNowNs(), stop_reason_);
+    writer_->MarkStop(common::RealtimeNowNs(), stop_reason_);
     rec_.reset();  // recording ends here
     monitor_.store(nullptr);
     writer_->Flush();

@@ -2,17 +2,14 @@
 
 #include <chrono>
 
-namespace swarm::recorder {
+#include "common/clock.h"
 
-int64_t RecorderNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+namespace swarm::recorder {
 
 namespace {
 
 log::RecvTimes Times(const dds::SampleInfo& info) {
-  return {info.receive_ns != 0 ? info.receive_ns : RecorderNowNs(), info.source_timestamp_ns};
+  return {info.receive_ns != 0 ? info.receive_ns : common::RealtimeNowNs(), info.source_timestamp_ns};
 }
 
 }  // namespace
@@ -69,7 +66,7 @@ Recorder::Recorder(dds::Participant& participant, log::LogWriter* writer, Record
   status.on_instance_lost = [this](const std::string& robot_id) {
     const int64_t start = loss_start_ns_.load();
     if (writer_ && start >= 0) {  // logging on (trial running)
-      const int64_t now = RecorderNowNs();
+      const int64_t now = common::RealtimeNowNs();
       writer_->WriteAgentLost(robot_id, now - start, now, "liveliness lost (no status writer alive)");
     }
     if (observers_.on_agent_lost) observers_.on_agent_lost(robot_id);

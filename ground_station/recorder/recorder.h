@@ -86,7 +86,4 @@ class Recorder {
   std::unique_ptr<Readers> readers_;
 };
 
-// CLOCK_REALTIME now, ns since the epoch (the recorder clock).
-int64_t RecorderNowNs();
-
 }  // namespace swarm::recorder

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/clock.h"
 #include "ground_station/log/log_reader.h"
 #include "ground_station/log/log_test_util.h"
 
@@ -40,7 +41,7 @@ TEST(Recorder, RecordsEveryTopicAcrossVendorsWithBothTimes) {
   obs.on_status = [&](const wire::AgentStatus&, const dds::SampleInfo&) { ++statuses; };
   obs.on_agent_lost = [&](const std::string&) { ++lost; };
   auto rec = std::make_unique<Recorder>(*gs, &writer, obs);
-  rec->LogAgentLoss(RecorderNowNs());
+  rec->LogAgentLoss(common::RealtimeNowNs());
   {
     dds::Writer<wire::Telemetry> telemetry(*agent);
     dds::Writer<wire::MocapPose> mocap(*agent);
