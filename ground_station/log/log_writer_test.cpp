@@ -33,7 +33,7 @@ TEST(LogWriter, CreatesTheSchemaInWalModeWithItsVersion) {
   Statement q = db.Prepare("PRAGMA journal_mode");
   ASSERT_TRUE(q.Step());
   EXPECT_EQ(q.ColumnText(0), "wal");
-  // The fixed tables and columns of DESIGN.md exist.
+  // The fixed tables and columns of docs/design.md section 8 ("The log") exist.
   for (const char* sql : {"SELECT robot_id, seq, t_ns, recv_ns, x_m, y_m, yaw_rad, fsm_state FROM telemetry",
                           "SELECT subject, frame, t_ns, recv_ns, x_m, y_m, z_m, yaw_rad, occluded FROM mocap",
                           "SELECT robot_id, seq, t_ns, recv_ns, kind FROM events",

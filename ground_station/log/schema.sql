@@ -226,7 +226,7 @@ CREATE TABLE IF NOT EXISTS coverage (
   recv_ns  INTEGER NOT NULL            -- recorder clock when computed
 );
 
--- Per-robot alignment of dead reckoning to truth (DESIGN.md "Analysis definitions").
+-- Per-robot alignment of dead reckoning to truth (docs/design.md section 9, "Analysis definitions").
 CREATE TABLE IF NOT EXISTS alignment (
   id             INTEGER PRIMARY KEY,
   robot_id       TEXT NOT NULL,

@@ -1,6 +1,6 @@
 // The trial report: from a TrialAnalysis (analysis) and the trial's
 // TrialInfo (spec/trial_info.h), writes into one directory (runs/<trial>/):
-//   summary.json      DESIGN.md's keys (t95_s, coverage_final, arena, robots{...}) and more
+//   summary.json      docs/design.md section 9's keys (t95_s, coverage_final, arena, robots{...}) and more
 //   coverage.csv      C(t) series                      t_s, coverage
 //   alignment.csv     per robot alignment results
 //   events.csv        per robot event counts, misrecognition, escapes

@@ -48,7 +48,7 @@ void WriteSegmentsJson(JsonWriter& j, const RobotResult& r) {
 
 void WriteAlignmentJson(JsonWriter& j, const RobotResult& r) {
   const analysis::RobotAlignment& al = r.alignment;
-  // DESIGN.md's four keys first.
+  // The four keys of docs/design.md section 9 ("Analysis definitions") first.
   j.Field("scale", al.scale);
   j.Field("extent_ratio_x", al.extent_ratio_x);
   j.Field("extent_ratio_y", al.extent_ratio_y);
