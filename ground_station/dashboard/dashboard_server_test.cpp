@@ -13,15 +13,15 @@
 #include <gtest/gtest.h>
 
 #include "ground_station/dashboard/dashboard_run_observer.h"
-#include "ground_station/dashboard/json_test_util.h"
+#include "common/json_test_util.h"
 #include "ground_station/dashboard/test_temp_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
 
 namespace swarm::dashboard {
 namespace {
 
-using testing::Json;
-using testing::JsonParser;
+using common::testing::Json;
+using common::testing::JsonParser;
 using testing::TempSyntheticLog;
 
 // Sends `request` verbatim over TCP (no client-side path normalisation) and

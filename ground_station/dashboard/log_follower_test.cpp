@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ground_station/dashboard/json_test_util.h"
+#include "common/json_test_util.h"
 #include "ground_station/dashboard/test_temp_log.h"
 #include "ground_station/dashboard/sim_log.h"
 #include "ground_station/dashboard/synthetic_log.h"
@@ -17,8 +17,8 @@
 namespace swarm::dashboard {
 namespace {
 
-using testing::Json;
-using testing::JsonParser;
+using common::testing::Json;
+using common::testing::JsonParser;
 
 using testing::TempLog;
 using testing::TempSyntheticLog;

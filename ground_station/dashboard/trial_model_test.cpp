@@ -5,14 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include "ground_station/dashboard/json_test_util.h"
+#include "common/json_test_util.h"
 #include "ground_station/dashboard/trial_json.h"
 
 namespace swarm::dashboard {
 namespace {
 
-using testing::Json;
-using testing::JsonParser;
+using common::testing::Json;
+using common::testing::JsonParser;
 
 constexpr int64_t kMs = 1'000'000;
 

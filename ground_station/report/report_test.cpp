@@ -2,116 +2,20 @@
 
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <unistd.h>
 
 #include "analysis/synthetic_trial.h"
+#include "common/json_test_util.h"
 
 namespace swarm::report {
 namespace {
 
-// A strict little JSON reader for the test: flattens a document into
-// "a.b.c" -> scalar text (strings unquoted, null as "null"). Throws on a
-// syntax error, so it also checks that summary.json is valid JSON.
-class FlatJson {
- public:
-  explicit FlatJson(const std::string& text) : s_(text) {
-    Value("");
-    Space();
-    if (i_ != s_.size()) throw std::runtime_error("trailing text at " + std::to_string(i_));
-  }
-  std::map<std::string, std::string> values;
-
- private:
-  void Space() {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
-  }
-  void Expect(char c) {
-    Space();
-    if (i_ >= s_.size() || s_[i_] != c) throw std::runtime_error(std::string("expected ") + c + " at " + std::to_string(i_));
-    ++i_;
-  }
-  std::string Str() {
-    Expect('"');
-    std::string out;
-    while (i_ < s_.size() && s_[i_] != '"') {
-      if (s_[i_] == '\\') ++i_;
-      if (static_cast<unsigned char>(s_[i_]) < 0x20) throw std::runtime_error("control char in string");
-      out += s_[i_++];
-    }
-    Expect('"');
-    return out;
-  }
-  void Value(const std::string& path) {
-    Space();
-    if (i_ >= s_.size()) throw std::runtime_error("unexpected end");
-    const char c = s_[i_];
-    if (c == '{') {
-      ++i_;
-      Space();
-      values[path] = "{}";
-      if (s_[i_] == '}') {
-        ++i_;
-        return;
-      }
-      for (;;) {
-        const std::string k = Str();
-        Expect(':');
-        Value(path.empty() ? k : path + "." + k);
-        Space();
-        if (s_[i_] == ',') {
-          ++i_;
-          continue;
-        }
-        Expect('}');
-        return;
-      }
-    }
-    if (c == '[') {
-      ++i_;
-      Space();
-      values[path] = "[]";
-      int n = 0;
-      if (s_[i_] == ']') {
-        ++i_;
-        return;
-      }
-      for (;; ++n) {
-        Value(path + "." + std::to_string(n));
-        Space();
-        if (s_[i_] == ',') {
-          ++i_;
-          continue;
-        }
-        Expect(']');
-        return;
-      }
-    }
-    if (c == '"') {
-      values[path] = Str();
-      return;
-    }
-    const size_t start = i_;
-    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '-' || s_[i_] == '+' ||
-                              s_[i_] == '.')) {
-      ++i_;
-    }
-    const std::string tok = s_.substr(start, i_ - start);
-    if (tok != "null" && tok != "true" && tok != "false") {
-      size_t used = 0;
-      std::stod(tok, &used);
-      if (used != tok.size()) throw std::runtime_error("bad number " + tok);
-    }
-    values[path] = tok;
-  }
-  const std::string& s_;
-  size_t i_ = 0;
-};
+using common::testing::Json;
+using common::testing::JsonParser;
 
 std::string Slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -149,22 +53,22 @@ class ReportTest : public ::testing::Test {
 
 TEST_F(ReportTest, SummaryJsonHasDesignKeys) {
   const auto a = analysis::AnalyzeTrial(data_, analysis::AnalysisOptions{});
-  const FlatJson j(SummaryJson(a, trial_));
+  const Json j = JsonParser::Parse(SummaryJson(a, trial_));
   for (const char* key : {"t95_s", "coverage_final", "arena.x_min_m", "arena.y_min_m", "arena.x_max_m", "arena.y_max_m",
                           "robots.epuck1.scale", "robots.epuck1.extent_ratio_x", "robots.epuck1.extent_ratio_y",
                           "robots.epuck1.ate_rmse_m", "robots.epuck3.scale"}) {
-    EXPECT_TRUE(j.values.count(key)) << key;
+    EXPECT_TRUE(j.HasPath(key)) << key;
   }
-  EXPECT_EQ(j.values.at("t95_s"), "null");  // 2 minutes, 3 robots: not reached
-  EXPECT_NEAR(std::stod(j.values.at("robots.epuck2.scale")), 1.5, 1e-3);
-  EXPECT_DOUBLE_EQ(std::stod(j.values.at("arena.x_max_m")), 1.5);
-  EXPECT_DOUBLE_EQ(std::stod(j.values.at("coverage_final")), a.coverage_final);
+  EXPECT_TRUE(j.At("t95_s").is_null());  // 2 minutes, 3 robots: not reached
+  EXPECT_NEAR(j.At("robots.epuck2.scale").num, 1.5, 1e-3);
+  EXPECT_DOUBLE_EQ(j.At("arena.x_max_m").num, 1.5);
+  EXPECT_DOUBLE_EQ(j.At("coverage_final").num, a.coverage_final);
   // Coverable area (default 30 mm clearance) and the whole arena beside it.
-  EXPECT_DOUBLE_EQ(std::stod(j.values.at("coverage_whole_final")), a.coverage_whole_final);
+  EXPECT_DOUBLE_EQ(j.At("coverage_whole_final").num, a.coverage_whole_final);
   EXPECT_LT(a.coverage_whole_final, a.coverage_final);
-  EXPECT_EQ(j.values.at("coverage.wall_clearance_m"), "0.03");
-  EXPECT_EQ(j.values.at("robots.epuck1.status"), "ok");
-  EXPECT_EQ(j.values.at("trial.params.impact_range_m"), "0.15");
+  EXPECT_DOUBLE_EQ(j.At("coverage.wall_clearance_m").num, 0.03);
+  EXPECT_EQ(j.At("robots.epuck1.status").str, "ok");
+  EXPECT_EQ(j.At("trial.params.impact_range_m").str, "0.15");
 }
 
 TEST_F(ReportTest, NotEnoughMotionIsNullNotNaN) {
@@ -179,14 +83,15 @@ TEST_F(ReportTest, NotEnoughMotionIsNullNotNaN) {
   const auto a = analysis::AnalyzeTrial(data, analysis::AnalysisOptions{});
   const std::string text = SummaryJson(a, trial_);
   EXPECT_EQ(text.find("nan"), std::string::npos);
-  const FlatJson j(text);
-  EXPECT_EQ(j.values.at("robots.epuck1.scale"), "null");
-  EXPECT_EQ(j.values.at("robots.epuck1.ate_rmse_m"), "null");
-  EXPECT_EQ(j.values.at("robots.epuck1.status"), "not_enough_motion");
-  EXPECT_NE(j.values.at("robots.epuck2.scale"), "null");
+  const Json j = JsonParser::Parse(text);
+  EXPECT_TRUE(j.At("robots.epuck1.scale").is_null());
+  EXPECT_TRUE(j.At("robots.epuck1.ate_rmse_m").is_null());
+  EXPECT_EQ(j.At("robots.epuck1.status").str, "not_enough_motion");
+  EXPECT_EQ(j.At("robots.epuck2.scale").type, Json::Type::kNumber);
   // The whole-trial scale is there too; with no fit, null and 0 windows.
-  EXPECT_EQ(j.values.at("robots.epuck1.scale_whole"), "null");
-  EXPECT_EQ(j.values.at("robots.epuck1.scale_windows"), "0");
+  EXPECT_TRUE(j.At("robots.epuck1.scale_whole").is_null());
+  EXPECT_EQ(j.At("robots.epuck1.scale_windows").type, Json::Type::kNumber);
+  EXPECT_EQ(j.At("robots.epuck1.scale_windows").num, 0);
 }
 
 TEST_F(ReportTest, T95IsANumberWhenReached) {
@@ -195,8 +100,8 @@ TEST_F(ReportTest, T95IsANumberWhenReached) {
   o.duration_s = 900;
   const auto a = analysis::AnalyzeTrial(analysis::MakeSyntheticTrial(o), analysis::AnalysisOptions{});
   ASSERT_TRUE(a.t95_s.has_value());
-  const FlatJson j(SummaryJson(a, trial_));
-  EXPECT_DOUBLE_EQ(std::stod(j.values.at("t95_s")), *a.t95_s);
+  const Json j = JsonParser::Parse(SummaryJson(a, trial_));
+  EXPECT_DOUBLE_EQ(j.At("t95_s").num, *a.t95_s);
 }
 
 TEST_F(ReportTest, WritesEveryFileAndReadablePngs) {

@@ -1,5 +1,7 @@
-// Test-only: a tiny JSON reader so the tests can check the endpoints'
-// documents by structure (the library itself only writes JSON).
+// Test-only: a small strict JSON reader, so tests can check the documents the
+// project writes (dashboard endpoints, the report's summary.json) by structure
+// and that they are valid JSON (the code itself only writes JSON). Throws
+// std::runtime_error naming the offset on a syntax error.
 #pragma once
 
 #include <cctype>
@@ -10,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace swarm::dashboard::testing {
+namespace swarm::common::testing {
 
 struct Json {
   enum class Type { kNull, kBool, kNumber, kString, kArray, kObject } type = Type::kNull;
@@ -26,6 +28,28 @@ struct Json {
     return it == obj.end() ? kNull : it->second;
   }
   const Json& operator[](size_t i) const { return arr.at(i); }
+  // The value at a dotted path of object keys, "robots.epuck1.scale"; throws
+  // naming the path when a key is missing.
+  const Json& At(const std::string& dotted_path) const {
+    const Json* v = this;
+    size_t from = 0;
+    for (;;) {
+      const size_t dot = dotted_path.find('.', from);
+      const auto it = v->obj.find(dotted_path.substr(from, dot - from));
+      if (it == v->obj.end()) throw std::runtime_error("no '" + dotted_path + "' in the document");
+      v = &it->second;
+      if (dot == std::string::npos) return *v;
+      from = dot + 1;
+    }
+  }
+  bool HasPath(const std::string& dotted_path) const {
+    try {
+      At(dotted_path);
+      return true;
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+  }
   bool is_null() const { return type == Type::kNull; }
   bool has(const std::string& key) const { return obj.count(key) != 0; }
   size_t size() const { return type == Type::kArray ? arr.size() : obj.size(); }
@@ -68,6 +92,8 @@ class JsonParser {
         else if (e == 'u') { out += static_cast<char>(std::strtol(s_.substr(pos_ + 1, 4).c_str(), nullptr, 16)); pos_ += 4; }
         else out += e;
         ++pos_;
+      } else if (static_cast<unsigned char>(s_[pos_]) < 0x20) {
+        throw std::runtime_error("control character in a string at " + std::to_string(pos_));
       } else {
         out += s_[pos_++];
       }
@@ -122,4 +148,4 @@ class JsonParser {
   size_t pos_ = 0;
 };
 
-}  // namespace swarm::dashboard::testing
+}  // namespace swarm::common::testing
