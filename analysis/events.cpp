@@ -44,6 +44,29 @@ const char* ObstacleKindName(wire::ObstacleKind kind) {
   return "UNKNOWN";
 }
 
+MemoryActivity CountMemoryActivity(const std::vector<EventSample>& events) {
+  using K = wire::EventKind;
+  MemoryActivity m;
+  for (const EventSample& e : events) {
+    const bool boundary = e.obstacle_kind == wire::ObstacleKind::kBoundary;
+    switch (e.kind) {
+      case K::kPointStored:
+        if (boundary) ++m.points_boundary;
+        else if (e.obstacle_kind == wire::ObstacleKind::kRobot) ++m.points_robot;
+        break;
+      case K::kPointDuplicate: ++m.points_duplicate; break;
+      case K::kPointForgotten: ++m.points_forgotten; break;
+      case K::kRepelObstacle: ++m.repels_obstacle; break;
+      case K::kRepelBanned:
+        ++m.repels_banned;
+        if (boundary) ++m.repels_banned_boundary;
+        break;
+      default: break;
+    }
+  }
+  return m;
+}
+
 RobotEventStats AnalyzeRobotEvents(const std::string& robot_id, const std::vector<EventSample>& events,
                                    const PoseTrack& own_truth, const std::vector<const PoseTrack*>& others,
                                    const EventOptions& options) {

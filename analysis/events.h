@@ -74,6 +74,26 @@ struct RobotEventStats {
   size_t escapes_never = 0;
 };
 
+// What the collision memory did over a trial, from the robots' own events (no
+// truth needed): how many points were stored, refused as duplicates and
+// forgotten, and how many repels came from a sensed obstacle against how many
+// from a remembered point (the banned area). Impact range and memory time act
+// on coverage only through the banned repels and the repel step; this says
+// how often the first happens (experiments/table4_1_memory).
+struct MemoryActivity {
+  size_t points_robot = 0;            // POINT_STORED, kind robot
+  size_t points_boundary = 0;         // POINT_STORED, kind boundary
+  size_t points_duplicate = 0;        // POINT_DUPLICATE
+  size_t points_forgotten = 0;        // POINT_FORGOTTEN
+  size_t repels_obstacle = 0;         // REPEL_OBSTACLE
+  size_t repels_banned = 0;           // REPEL_BANNED, any kind of point
+  size_t repels_banned_boundary = 0;  // of those, from a boundary point (banned_repel_boundary)
+  bool operator==(const MemoryActivity&) const = default;
+};
+
+// Counts `events` (any robots, any order).
+MemoryActivity CountMemoryActivity(const std::vector<EventSample>& events);
+
 // Name of an event kind as stored in the log ("OBSTACLE_CONFIRMED", ...).
 const char* EventKindName(wire::EventKind kind);
 const char* ObstacleKindName(wire::ObstacleKind kind);

@@ -109,6 +109,29 @@ TEST(EventsTest, NeverEscapingIsNA) {
   EXPECT_FALSE(s.escape_mean_s.has_value());
 }
 
+// (No robot id: the count does not look at it.)
+EventSample Of(wire::EventKind kind, wire::ObstacleKind obstacle = wire::ObstacleKind::kUnknown) {
+  EventSample e;
+  e.kind = kind;
+  e.obstacle_kind = obstacle;
+  return e;
+}
+
+TEST(EventsTest, MemoryActivityCountsStoredPointsAndRepelsByKind) {
+  using K = wire::EventKind;
+  using O = wire::ObstacleKind;
+  const std::vector<EventSample> events = {
+      Of(K::kPointStored, O::kRobot),    Of(K::kPointStored, O::kRobot),   Of(K::kPointStored, O::kBoundary),
+      Of(K::kPointDuplicate, O::kRobot), Of(K::kPointForgotten, O::kRobot), Of(K::kRepelObstacle, O::kBoundary),
+      Of(K::kRepelObstacle, O::kRobot),  Of(K::kRepelObstacle, O::kRobot), Of(K::kRepelBanned, O::kRobot),
+      Of(K::kRepelBanned, O::kBoundary), Of(K::kPointEscaped, O::kRobot),  Of(K::kCameraResult, O::kRobot)};
+  // Escapes and camera results are not the memory's activity: not counted.
+  const MemoryActivity want{.points_robot = 2, .points_boundary = 1, .points_duplicate = 1, .points_forgotten = 1,
+                            .repels_obstacle = 3, .repels_banned = 2, .repels_banned_boundary = 1};
+  EXPECT_TRUE(CountMemoryActivity(events) == want);
+  EXPECT_TRUE(CountMemoryActivity({}) == MemoryActivity{});
+}
+
 TEST(EventsTest, BadOptionsNameTheField) {
   EventOptions o;
   o.near_robot_m = 0;

@@ -38,6 +38,12 @@ std::vector<MainMetric> TableMetrics(const SweepSpec& sweep) {
               {"scale", "Sim(2) scale", false, 1.0, 2}};
     case MetricKind::kEscape:
       return {{"escape_s", "escape time (s)", true, 1.0, 1}, {"contacts", "contacts", false, 1.0, 0}};
+    case MetricKind::kMemory:
+      return {{"t95_s", "T95 (s)", true, 1.0, 0},
+              {"banned_per_robot_min", "banned repels per robot-minute", false, 1.0, 2},
+              {"banned_share", "banned share of repels (%)", false, 100.0, 1},
+              {"repels_obstacle", "obstacle repels", false, 1.0, 0},
+              {"points_robot", "robot points stored", false, 1.0, 0}};
   }
   return {};
 }
@@ -157,13 +163,18 @@ std::string MarkdownTable(const SweepSpec& sweep, const ResultsTable& results) {
     md << "Trials without a contact inside the dead end (entered = 0 in results.csv) are left out of the escape "
           "columns; `reps` counts every trial.\n";
   }
-  if (sweep.metric == MetricKind::kCoverage) {
+  if (sweep.metric == MetricKind::kCoverage || sweep.metric == MetricKind::kMemory) {
     char buf[240];
     std::snprintf(buf, sizeof buf,
                   "Coverage is on the coverable area: the arena minus a %.0f mm band along every wall (the IR stand-off "
-                  "keeps bodies off it; analysis.wall_clearance_mm); whole-arena coverage is shown beside it.\n",
-                  1000 * sweep.base.analysis.wall_clearance_m);
+                  "keeps bodies off it; analysis.wall_clearance_mm)%s.\n",
+                  1000 * sweep.base.analysis.wall_clearance_m,
+                  sweep.metric == MetricKind::kCoverage ? "; whole-arena coverage is shown beside it" : "");
     md << buf;
+  }
+  if (sweep.metric == MetricKind::kMemory) {
+    md << "Memory columns: the robots' own events until the stop, summed over the trial's robots; banned repels come "
+          "from a remembered point, obstacle repels from a sensed one (results.csv has every count).\n";
   }
   return md.str();
 }
@@ -226,7 +237,10 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
   if (!(y_max > 0)) y_max = 1.0;
   const double x_lo = *std::min_element(xs.begin(), xs.end()), x_hi = *std::max_element(xs.begin(), xs.end());
   const double pad = x_hi > x_lo ? 0.08 * (x_hi - x_lo) : 0.5;
-  cv::Mat img = report::Canvas(1000, 560);
+  // Wide enough for the longest legend entry (~9 px a character at the legend's font).
+  size_t longest = 0;
+  for (const std::string& l : order) longest = std::max(longest, l.size());
+  cv::Mat img = report::Canvas(std::max(1000, 700 + 9 * static_cast<int>(longest)), 560);
   Axes ax(img, cv::Rect(90, 50, 560, 440), Range{x_lo - pad, x_hi + pad}, Range{0.0, y_max * 1.1});
   ax.set_x_tick_labels(numeric);
   ax.DrawFrame(xp.key, m.label, sweep.base.name + ": median and IQR over reps" +

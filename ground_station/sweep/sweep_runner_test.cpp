@@ -170,6 +170,45 @@ TEST(SweepRunner, MisrecognitionAndEscapeTrialsReportTheirColumns) {
   EXPECT_EQ(names, MetricColumns(MetricKind::kEscape));
 }
 
+TEST(SweepRunner, MemoryTrialsCountRepelsByWhereTheyCameFrom) {
+  const SweepSpec mem = ParseSweepSpec(
+      "trial: mem\narena: {shape: rectangle, width_m: 0.5, height_m: 0.5}\n"
+      "robots:\n  - {id: a, mode: sim}\n  - {id: b, mode: sim}\n  - {id: c, mode: sim}\n"
+      "stop: {duration_s: 120}\nsweep:\n  metric: memory\n"
+      "  grid: {controller.banned_repel_boundary: [false, true]}\n",
+      "mem.yaml");
+  const std::vector<GridPoint> points = ExpandGrid(mem);
+  ASSERT_EQ(points.size(), 2u);
+  auto column = [](const TrialMetrics& m, const std::string& name) {
+    for (const auto& [k, v] : m) {
+      if (k == name) return v;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::optional<double>();
+  };
+  const TrialMetrics robots_only = RunSweepTrial(BuildTrialSpec(mem, points[0], 1), {MetricKind::kMemory, 0.2});
+  std::vector<std::string> names;
+  for (const auto& [k, v] : robots_only) names.push_back(k);
+  EXPECT_EQ(names, MetricColumns(MetricKind::kMemory));
+  EXPECT_GT(column(robots_only, "repels_obstacle").value_or(0), 10.0);  // 3 robots, 2 min, a small box
+  EXPECT_GT(column(robots_only, "points_boundary").value_or(0), 0.0);
+  // The text's rule: only robot points are banned.
+  EXPECT_EQ(column(robots_only, "repels_banned_boundary").value_or(-1), 0.0);
+  const std::optional<double> share = column(robots_only, "banned_share");
+  ASSERT_TRUE(share);
+  EXPECT_GE(*share, 0.0);
+  EXPECT_LT(*share, 1.0);
+
+  // The appendix's rule: boundary points are banned too, and they are repelled.
+  const TrialMetrics with_boundary = RunSweepTrial(BuildTrialSpec(mem, points[1], 1), {MetricKind::kMemory, 0.2});
+  EXPECT_GT(column(with_boundary, "repels_banned_boundary").value_or(0), 0.0);
+  EXPECT_LE(column(with_boundary, "repels_banned_boundary").value_or(0),
+            column(with_boundary, "repels_banned").value_or(0));
+  const double robot_min = 3 * column(with_boundary, "sim_time_s").value_or(0) / 60.0;
+  EXPECT_DOUBLE_EQ(column(with_boundary, "banned_per_robot_min").value_or(-1),
+                   column(with_boundary, "repels_banned").value_or(0) / robot_min);
+}
+
 TEST(SweepRunner, ProgressLineShowsCountsAndEta) {
   EXPECT_EQ(ProgressLine(0, 10, 0.0), "[..............................] 0/10   0% 0.0 s elapsed, ETA --");
   const std::string l = ProgressLine(5, 10, 10.0);

@@ -16,6 +16,7 @@ const char* MetricName(MetricKind kind) {
     case MetricKind::kMisrecognition: return "misrecognition";
     case MetricKind::kSelfScale: return "self_scale";
     case MetricKind::kEscape: return "escape";
+    case MetricKind::kMemory: return "memory";
   }
   return "?";
 }
@@ -195,12 +196,13 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
 
   try {
     spec::YamlMap m(section, "sweep", file);
-    if (!m.Has("metric")) m.Fail("metric", "missing required key (coverage | misrecognition | self_scale | escape)");
-    const std::string metric = *m.Choice("metric", {"coverage", "misrecognition", "self_scale", "escape"});
+    if (!m.Has("metric")) m.Fail("metric", "missing required key (coverage | misrecognition | self_scale | escape | memory)");
+    const std::string metric = *m.Choice("metric", {"coverage", "misrecognition", "self_scale", "escape", "memory"});
     out.metric = metric == "coverage"         ? MetricKind::kCoverage
                  : metric == "misrecognition" ? MetricKind::kMisrecognition
                  : metric == "self_scale"     ? MetricKind::kSelfScale
-                                              : MetricKind::kEscape;
+                 : metric == "escape"         ? MetricKind::kEscape
+                                              : MetricKind::kMemory;
     out.reps = static_cast<int>(m.Integer("reps", 1, 100000).value_or(out.reps));
     const std::string figure = m.Choice("figure", {"curves", "coverage_maps"}).value_or("curves");
     out.figure = figure == "curves" ? FigureKind::kCurves : FigureKind::kCoverageMaps;

@@ -5,7 +5,7 @@
 // values; the full grid (cartesian product) is run `reps` times.
 //
 //   sweep:
-//     metric: coverage             # coverage | misrecognition | self_scale | escape
+//     metric: coverage             # coverage | misrecognition | self_scale | escape | memory
 //     reps: 20                     # default repetitions (swarm-gs sweep --reps overrides)
 //     grid:
 //       controller.impact_range_mm: [100, 150, 200]
@@ -33,7 +33,7 @@
 
 namespace swarm::sweep {
 
-enum class MetricKind { kCoverage, kMisrecognition, kSelfScale, kEscape };
+enum class MetricKind { kCoverage, kMisrecognition, kSelfScale, kEscape, kMemory };
 const char* MetricName(MetricKind kind);
 
 enum class FigureKind { kCurves, kCoverageMaps };

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/events.h"
 #include "analysis/wire_samples.h"
 #include "spec/analysis_options.h"
 #include "spec/sim_spec_builder.h"
@@ -22,6 +23,10 @@ std::vector<std::string> MetricColumns(MetricKind kind) {
                          "ate_rmse_m", "head_extent_ratio_x", "head_extent_ratio_y", "head_extent_product"});
       break;
     case MetricKind::kEscape: c.insert(c.end(), {"entered", "escaped", "escape_s", "contacts"}); break;
+    case MetricKind::kMemory:
+      c.insert(c.end(), {"points_robot", "points_boundary", "points_duplicate", "points_forgotten", "repels_obstacle",
+                         "repels_banned", "repels_banned_boundary", "banned_share", "banned_per_robot_min"});
+      break;
   }
   return c;
 }
@@ -47,16 +52,20 @@ sim::SimSpec SimSpecOf(const spec::TrialSpec& spec) {
   return s;
 }
 
-// Runs the batch trial; `collect_all` keeps telemetry and events for the full
-// analysis, otherwise only the live coverage grid is fed (coverage sweeps:
-// the cheap path). Stops at spec.stop.coverage when > 0.
+// What a batch trial keeps besides the live coverage grid: nothing (coverage
+// sweeps: the cheap path), the robots' events only (memory: counted, no
+// truth needed), or truth, telemetry and events for the full analysis.
+enum class Keep { kGridOnly, kEvents, kAll };
+
+// Runs the batch trial. Stops at spec.stop.coverage when > 0.
 struct Collected {
   analysis::TrialData data;
   std::unique_ptr<analysis::CoverageGrid> grid;  // coverable area (analysis.wall_clearance_mm)
   double sim_time_s = 0.0;
 };
 
-Collected Run(const spec::TrialSpec& spec, bool collect_all) {
+Collected Run(const spec::TrialSpec& spec, Keep keep) {
+  const bool collect_all = keep == Keep::kAll;
   const sim::SimSpec sim_spec = SimSpecOf(spec);
   Collected c;
   c.data.arena = ArenaOf(spec);
@@ -79,6 +88,8 @@ Collected Run(const spec::TrialSpec& spec, bool collect_all) {
   };
   if (collect_all) {
     cb.on_telemetry = [&](const wire::Telemetry& t) { c.data.odom.push_back(analysis::ToOdomSample(t, t.t_ns)); };
+  }
+  if (keep != Keep::kGridOnly) {
     cb.on_event = [&](const wire::RobotEvent& e) { c.data.events.push_back(analysis::ToEventSample(e, e.t_ns)); };
   }
   if (stop_coverage > 0.0) {
@@ -102,26 +113,49 @@ std::optional<double> Ratio(size_t num, size_t den) {
   return static_cast<double>(num) / static_cast<double>(den);
 }
 
+// The memory metric's columns after the common ones (MetricColumns).
+void AppendMemoryActivity(const analysis::MemoryActivity& a, size_t robots, double sim_time_s, TrialMetrics* m) {
+  auto count = [](size_t n) { return static_cast<double>(n); };
+  m->emplace_back("points_robot", count(a.points_robot));
+  m->emplace_back("points_boundary", count(a.points_boundary));
+  m->emplace_back("points_duplicate", count(a.points_duplicate));
+  m->emplace_back("points_forgotten", count(a.points_forgotten));
+  m->emplace_back("repels_obstacle", count(a.repels_obstacle));
+  m->emplace_back("repels_banned", count(a.repels_banned));
+  m->emplace_back("repels_banned_boundary", count(a.repels_banned_boundary));
+  m->emplace_back("banned_share", Ratio(a.repels_banned, a.repels_banned + a.repels_obstacle));
+  const double robot_min = count(robots) * sim_time_s / 60.0;
+  m->emplace_back("banned_per_robot_min",
+                  robot_min > 0 ? std::optional<double>(count(a.repels_banned) / robot_min) : std::nullopt);
+}
+
 }  // namespace
 
 analysis::TrialAnalysis AnalyzeSweepTrial(const spec::TrialSpec& spec, const TrialSettings& settings) {
-  Collected c = Run(spec, /*collect_all=*/true);
+  Collected c = Run(spec, Keep::kAll);
   return analysis::AnalyzeTrial(c.data, OptionsOf(spec, settings));
 }
 
 TrialMetrics RunSweepTrial(const spec::TrialSpec& spec, const TrialSettings& settings) {
-  const bool full = settings.metric != MetricKind::kCoverage;
-  Collected c = Run(spec, full);
+  const Keep keep = settings.metric == MetricKind::kCoverage ? Keep::kGridOnly
+                    : settings.metric == MetricKind::kMemory ? Keep::kEvents
+                                                             : Keep::kAll;
+  Collected c = Run(spec, keep);
   TrialMetrics m;
   m.emplace_back("t95_s", c.grid->t_target_s());
   m.emplace_back("coverage_final", c.grid->coverage());
   m.emplace_back("coverage_whole_final", c.grid->coverage_whole());
   m.emplace_back("sim_time_s", c.sim_time_s);
-  if (!full) return m;
+  if (keep == Keep::kGridOnly) return m;
+  if (keep == Keep::kEvents) {
+    AppendMemoryActivity(analysis::CountMemoryActivity(c.data.events), spec.robots.size(), c.sim_time_s, &m);
+    return m;
+  }
 
   const analysis::TrialAnalysis a = analysis::AnalyzeTrial(c.data, OptionsOf(spec, settings));
   switch (settings.metric) {
-    case MetricKind::kCoverage: break;
+    case MetricKind::kCoverage:
+    case MetricKind::kMemory: break;
     case MetricKind::kMisrecognition: {
       size_t truth_boundary = 0, boundary_as_robot = 0, truth_robot = 0, robot_as_boundary = 0;
       for (const analysis::RobotResult& r : a.robots) {

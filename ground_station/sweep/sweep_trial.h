@@ -29,6 +29,10 @@ namespace swarm::sweep {
 //                    (means over the trial's aligned robots)
 //   escape:          entered (1: a contact inside the dead end, x >= -robot radius),
 //                    escaped, escape_s (empty when censored: never escaped), contacts
+//   memory:          analysis::MemoryActivity summed over the robots until the stop
+//                    (points_robot, points_boundary, points_duplicate, points_forgotten,
+//                    repels_obstacle, repels_banned, repels_banned_boundary), banned_share
+//                    (banned / (banned + obstacle) repels) and banned_per_robot_min
 std::vector<std::string> MetricColumns(MetricKind kind);
 
 // Column name -> value; nullopt is an empty cell.
