@@ -13,6 +13,8 @@ add_library(swarm_sweep STATIC
   sweep_merge.cpp
   sweep_status.cpp
   sweep_slurm.cpp
+  single_trials.cpp
+  single_trials_report.cpp
 )
 target_compile_options(swarm_sweep PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_sweep PUBLIC ${PROJECT_SOURCE_DIR})
@@ -39,6 +41,7 @@ swarm_add_test(sweep_test
     sweep_command_test.cpp
     shard_test.cpp
     sweep_merge_test.cpp
+    single_trials_test.cpp
   LIBS swarm_sweep CLI11::CLI11
   LABELS ground_station
 )

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 
 #include "common/build_version.h"
 #include "ground_station/sweep/shard.h"
+#include "ground_station/sweep/single_trials.h"
 #include "ground_station/sweep/sweep_merge.h"
 #include "ground_station/sweep/sweep_outputs.h"
 #include "ground_station/sweep/sweep_runner.h"
@@ -39,6 +41,22 @@ void WriteAndPrintOutputs(const SweepSpec& sweep, const std::filesystem::path& d
   std::cout << table.rdbuf();
   std::cout << "results: " << (dir / "results.csv").string() << "\n";
   for (const auto& f : files) std::cout << "wrote: " << f.string() << "\n";
+}
+
+// --out, or sweeps/<spec file stem>.
+std::filesystem::path OutDir(const std::string& out, const std::string& spec_path) {
+  return out.empty() ? std::filesystem::path("sweeps") / std::filesystem::path(spec_path).stem()
+                     : std::filesystem::path(out);
+}
+
+// The spec, or nullopt after "<command>: invalid sweep spec: <file:line:key ...>" on stderr.
+std::optional<SweepSpec> LoadOrSay(const std::string& path, const std::string& command) {
+  try {
+    return LoadSweepSpec(path);
+  } catch (const spec::SpecError& e) {
+    std::cerr << command << ": invalid sweep spec: " << e.what() << "\n";
+    return std::nullopt;
+  }
 }
 
 double Load1() {
@@ -93,6 +111,17 @@ SweepCommand::SweepCommand(CLI::App& app) {
 
   status_ = sub_->add_subcommand("status", "Progress of a (sharded) sweep directory: done/total and ETA");
   status_->add_option("DIR", status_dir_, "the sweep's --out directory")->required();
+
+  single_ = sub_->add_subcommand("single-trials",
+                                 "What one trial per value of the first swept key (as the thesis ran) could show: "
+                                 "a resampling of the sweep's trials against the thesis's numbers");
+  single_->add_option("SPEC", single_args_.spec_path, "the sweep spec YAML")->required()->check(CLI::ExistingFile);
+  single_->add_option("-o,--out", single_args_.out, "the sweep's directory (default sweeps/<spec file stem>)");
+  single_->add_option("--column", single_args_.column, "results.csv column, e.g. head_extent_product")->required();
+  single_->add_option("--scale", single_args_.scale, "display scale, the thesis numbers' unit (100 for %)")
+      ->capture_default_str();
+  single_->add_option("--draws", single_args_.draws, "draws")->capture_default_str()->check(CLI::Range(1, 100000000));
+  single_->add_option("--seed", single_args_.seed, "the draws' seed")->capture_default_str();
 }
 
 bool SweepCommand::parsed() const { return sub_->parsed(); }
@@ -104,8 +133,9 @@ int SweepCommand::Run() {
     return RunSubmitCommand(submit_args_);
   }
   if (status_->parsed()) return RunStatusCommand(status_dir_);
+  if (single_->parsed()) return RunSingleTrialsCommand(single_args_);
   if (args_.spec_path.empty()) {
-    std::cerr << "sweep: SPEC is required (or one of: merge, submit, status)\n";
+    std::cerr << "sweep: SPEC is required (or one of: merge, submit, status, single-trials)\n";
     return kExitUsage;
   }
   return RunSweepCommand(args_);
@@ -114,19 +144,14 @@ int SweepCommand::Run() {
 std::unique_ptr<SweepCommand> AddSweepCommand(CLI::App& app) { return std::make_unique<SweepCommand>(app); }
 
 int RunSweepCommand(const SweepArgs& args) {
-  SweepSpec sweep;
-  try {
-    sweep = LoadSweepSpec(args.spec_path);
-  } catch (const spec::SpecError& e) {
-    std::cerr << "sweep: invalid sweep spec: " << e.what() << "\n";
-    return kExitBadSpec;
-  }
+  const std::optional<SweepSpec> loaded = LoadOrSay(args.spec_path, "sweep");
+  if (!loaded) return kExitBadSpec;
+  const SweepSpec& sweep = *loaded;
   try {
     SweepOptions options;
     options.reps = args.reps;
     options.jobs = args.jobs;
-    options.out_dir = args.out.empty() ? std::filesystem::path("sweeps") / std::filesystem::path(args.spec_path).stem()
-                                       : std::filesystem::path(args.out);
+    options.out_dir = OutDir(args.out, args.spec_path);
     options.progress = !args.no_progress;
     try {
       if (!args.shard.empty()) options.shard = Shard::Parse(args.shard);
@@ -200,6 +225,27 @@ int RunStatusCommand(const std::string& dir) {
   } catch (const std::exception& e) {
     std::cerr << "sweep status: " << e.what() << "\n";
     return kExitError;
+  }
+}
+
+int RunSingleTrialsCommand(const SingleTrialsArgs& args) {
+  const std::optional<SweepSpec> sweep = LoadOrSay(args.spec_path, "sweep single-trials");
+  if (!sweep) return kExitBadSpec;
+  try {
+    SingleTrialsRequest request;
+    request.column = args.column;
+    request.scale = args.scale;
+    request.draw.draws = args.draws;
+    request.draw.seed = args.seed;
+    const std::vector<std::filesystem::path> files = WriteSingleTrials(*sweep, OutDir(args.out, args.spec_path), request);
+    std::ifstream md(files[0]);
+    std::cout << md.rdbuf();
+    for (const auto& f : files) std::cout << "wrote: " << f.string() << "\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "sweep single-trials: " << e.what() << "\n";
+    // An unknown column is a usage error; an unreadable directory a runtime one.
+    return dynamic_cast<const std::invalid_argument*>(&e) ? kExitUsage : kExitError;
   }
 }
 

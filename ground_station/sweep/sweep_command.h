@@ -5,6 +5,7 @@
 //   sweep submit SPEC --slurm --tasks N [--partition P] [--time T] [--cpus-per-task C]
 //                [--reps N] --out DIR [--dry-run]
 //   sweep status DIR
+//   sweep single-trials SPEC --column C [--out DIR] [--scale S] [--draws N] [--seed S]
 //
 // `sweep SPEC` runs the sweep (or its shard K of N: shard.h), then writes
 // table.md and the figure beside DIR/results.csv (sweep_outputs.h), prints the
@@ -12,7 +13,8 @@
 //   sweep_wall_s=X trials=N trials_per_s=R skipped=S jobs=J load1=L
 // `merge` merges shard directories (sweep_merge.h) and writes the same
 // outputs; `submit` hands the shards and the merge to Slurm (sweep_slurm.h);
-// `status` prints progress across shards (sweep_status.h).
+// `status` prints progress across shards (sweep_status.h); `single-trials`
+// writes what one trial per value of the first key could show (single_trials.h).
 // Exit codes (as swarm-gs): 0 ok, 1 runtime error or failed trials, 2 usage,
 // 3 invalid sweep spec (the message names file:line:key).
 #pragma once
@@ -39,6 +41,15 @@ struct SweepArgs {
   bool no_progress = false;
 };
 
+struct SingleTrialsArgs {
+  std::string spec_path;
+  std::string out;  // default: sweeps/<spec file stem>
+  std::string column;
+  double scale = 1.0;
+  size_t draws = 100000;
+  uint64_t seed = 1;
+};
+
 struct MergeArgs {
   std::string out;
   std::vector<std::string> shard_dirs;
@@ -61,10 +72,12 @@ class SweepCommand {
   CLI::App* merge_ = nullptr;
   CLI::App* submit_ = nullptr;
   CLI::App* status_ = nullptr;
+  CLI::App* single_ = nullptr;
   SweepArgs args_;
   MergeArgs merge_args_;
   SlurmOptions submit_args_;
   std::string status_dir_;
+  SingleTrialsArgs single_args_;
   bool slurm_ = false;
 };
 
@@ -77,5 +90,6 @@ int RunSweepCommand(const SweepArgs& args);
 int RunMergeCommand(const MergeArgs& args);
 int RunSubmitCommand(const SlurmOptions& options);
 int RunStatusCommand(const std::string& dir);
+int RunSingleTrialsCommand(const SingleTrialsArgs& args);
 
 }  // namespace swarm::sweep

@@ -24,16 +24,39 @@ const char* kSpec =
     "stop: {duration_s: 5}\n"
     "sweep:\n  metric: coverage\n  reps: 2\n  grid:\n    controller.repel: [turn_back, heading]\n";
 
-TEST(SweepCommand, RunsATinySweepAndWritesItsFiles) {
-  const auto dir = TempDir("ok");
-  {
-    std::ofstream(dir / "s.yaml") << kSpec;
-  }
+// kSpec written to DIR/s.yaml, run into DIR/out without a progress bar.
+SweepArgs TinySweepIn(const std::filesystem::path& dir) {
+  std::ofstream(dir / "s.yaml") << kSpec;
   SweepArgs a;
   a.spec_path = (dir / "s.yaml").string();
   a.out = (dir / "out").string();
-  a.jobs = 2;
   a.no_progress = true;
+  return a;
+}
+
+TEST(SweepCommand, SingleTrialsOfASweepDirectoryAndItsExitCodes) {
+  const auto dir = TempDir("single");
+  SweepArgs a = TinySweepIn(dir);
+  a.no_figures = true;
+  ASSERT_EQ(RunSweepCommand(a), 0);
+  SingleTrialsArgs s;
+  s.spec_path = a.spec_path;
+  s.out = a.out;
+  s.column = "coverage_final";
+  s.draws = 100;
+  EXPECT_EQ(RunSingleTrialsCommand(s), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "single_trials_coverage_final.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "single_trials_coverage_final.png"));
+  s.column = "no_such_column";
+  EXPECT_EQ(RunSingleTrialsCommand(s), 2);
+  s.spec_path = (dir / "missing.yaml").string();
+  EXPECT_EQ(RunSingleTrialsCommand(s), 3);  // an unreadable spec is a bad spec
+}
+
+TEST(SweepCommand, RunsATinySweepAndWritesItsFiles) {
+  const auto dir = TempDir("ok");
+  SweepArgs a = TinySweepIn(dir);
+  a.jobs = 2;
   EXPECT_EQ(RunSweepCommand(a), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "results.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "table.md"));

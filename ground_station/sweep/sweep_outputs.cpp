@@ -48,6 +48,13 @@ std::vector<MainMetric> TableMetrics(const SweepSpec& sweep) {
   return {};
 }
 
+std::string ThesisAt(const SweepSpec& sweep, const std::vector<std::string>& values) {
+  for (const ThesisValue& t : sweep.thesis) {
+    if (t.at == values) return t.value;
+  }
+  return "";
+}
+
 namespace {
 
 // The rows of one grid point, in grid order.
@@ -92,13 +99,6 @@ std::string CapText(double cap_s, const MainMetric& m) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "> %.0f", cap_s * m.scale);
   return buf;
-}
-
-std::string ThesisAt(const SweepSpec& sweep, const std::vector<std::string>& values) {
-  for (const ThesisValue& t : sweep.thesis) {
-    if (t.at == values) return t.value;
-  }
-  return "";
 }
 
 bool Numeric(const std::string& s, double* v) {
@@ -237,10 +237,10 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
   if (!(y_max > 0)) y_max = 1.0;
   const double x_lo = *std::min_element(xs.begin(), xs.end()), x_hi = *std::max_element(xs.begin(), xs.end());
   const double pad = x_hi > x_lo ? 0.08 * (x_hi - x_lo) : 0.5;
-  // Wide enough for the longest legend entry (~9 px a character at the legend's font).
-  size_t longest = 0;
-  for (const std::string& l : order) longest = std::max(longest, l.size());
-  cv::Mat img = report::Canvas(std::max(1000, 700 + 9 * static_cast<int>(longest)), 560);
+  // Wide enough for the legend (at x = 660; its box adds 44 px to the text).
+  int legend_px = 0;
+  for (const std::string& l : order) legend_px = std::max(legend_px, report::TextWidth(l));
+  cv::Mat img = report::Canvas(std::max(1000, 660 + legend_px + 44 + 10), 560);
   Axes ax(img, cv::Rect(90, 50, 560, 440), Range{x_lo - pad, x_hi + pad}, Range{0.0, y_max * 1.1});
   ax.set_x_tick_labels(numeric);
   ax.DrawFrame(xp.key, m.label, sweep.base.name + ": median and IQR over reps" +
@@ -311,8 +311,7 @@ cv::Mat DrawMaps(const SweepSpec& sweep, const std::vector<PointRows>& groups, i
 
 std::vector<std::filesystem::path> WriteSweepOutputs(const SweepSpec& sweep, const std::filesystem::path& dir,
                                                      const OutputOptions& options) {
-  const ResultsTable empty = EmptyTable(sweep);
-  const ResultsTable results = ReadResults(dir / "results.csv", empty.param_columns, empty.metric_columns);
+  const ResultsTable results = ReadSweepResults(sweep, dir);
   std::vector<std::filesystem::path> files;
   const std::filesystem::path md = dir / "table.md";
   {

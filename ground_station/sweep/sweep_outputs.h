@@ -30,6 +30,10 @@ struct MainMetric {
 };
 std::vector<MainMetric> TableMetrics(const SweepSpec& sweep);  // the first is the figure's
 
+// The thesis's number at a grid point (its values, in param order) as
+// written in the spec, or "" when it gives none.
+std::string ThesisAt(const SweepSpec& sweep, const std::vector<std::string>& values);
+
 // The markdown table (text).
 std::string MarkdownTable(const SweepSpec& sweep, const ResultsTable& results);
 

@@ -75,6 +75,11 @@ ResultsTable EmptyTable(const SweepSpec& sweep) {
   return t;
 }
 
+ResultsTable ReadSweepResults(const SweepSpec& sweep, const std::filesystem::path& dir) {
+  const ResultsTable empty = EmptyTable(sweep);
+  return ReadResults(dir / "results.csv", empty.param_columns, empty.metric_columns);
+}
+
 std::string ProgressLine(size_t done, size_t total, double elapsed_s) {
   constexpr int kWidth = 30;
   const double f = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);

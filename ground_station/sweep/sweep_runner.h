@@ -36,6 +36,8 @@ struct SweepStats {
 
 // The metric and param columns of this sweep's results.csv.
 ResultsTable EmptyTable(const SweepSpec& sweep);
+// DIR/results.csv of this sweep (ReadResults with its columns).
+ResultsTable ReadSweepResults(const SweepSpec& sweep, const std::filesystem::path& dir);
 
 // The manifest a run of `sweep` with `options` writes into its directory.
 SweepManifest MakeManifest(const SweepSpec& sweep, const SweepOptions& options);

@@ -42,8 +42,7 @@ ShardProgress ReadOne(const fs::path& dir, const SweepManifest& m) {
   if (!in) throw std::runtime_error(dir.string() + ": no " + kSpecCopyFile + " beside the manifest");
   std::ostringstream text;
   text << in.rdbuf();
-  const ResultsTable empty = EmptyTable(ParseSweepSpec(text.str(), m.spec_name));
-  const ResultsTable t = ReadResults(dir / "results.csv", empty.param_columns, empty.metric_columns);
+  const ResultsTable t = ReadSweepResults(ParseSweepSpec(text.str(), m.spec_name), dir);
   ShardProgress p;
   p.dir = dir;
   p.manifest = m;
