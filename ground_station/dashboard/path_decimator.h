@@ -13,13 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "analysis/pose_track.h"
+
 namespace swarm::dashboard {
 
-struct PathPoint {
-  int64_t t_ns = 0;  // trial time, ns since START
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
+// A pose of the path (trial time, the source's frame) and when the model took it.
+struct PathPoint : analysis::TimedPose {
   uint64_t stamp = 0;  // model-wide insertion counter (see TrialModel), 0 until kept
 };
 

@@ -160,7 +160,7 @@ void TrialModel::AddTelemetry(const analysis::OdomSample& row) {
   r.fsm.Add(t_ns, StateIndex(state));
   if (r.fsm.segments().size() != segments) Touch(&stamps_.fsm);
   if (std::isfinite(row.x_m) && std::isfinite(row.y_m) &&
-      r.odom.Offer({t_ns, row.x_m, row.y_m, row.yaw_rad, stamp_ + 1})) {
+      r.odom.Offer({{t_ns, row.x_m, row.y_m, row.yaw_rad}, stamp_ + 1})) {
     Touch(&stamps_.tracks);
   }
   t_end_ns_ = std::max(t_end_ns_, t_ns);
@@ -193,7 +193,7 @@ void TrialModel::AddMocap(const analysis::TruthSample& row) {
     // large batches still gets first-covered times at that resolution.
     if (t_ns - last_map_t_ns_ >= static_cast<int64_t>(options_.coverage.series_period_s * 1e9)) UpdateMap();
   }
-  if (r.truth.Offer({t_ns, row.x_m, row.y_m, row.yaw_rad, stamp_ + 1})) Touch(&stamps_.tracks);
+  if (r.truth.Offer({{t_ns, row.x_m, row.y_m, row.yaw_rad}, stamp_ + 1})) Touch(&stamps_.tracks);
   if (t_ns >= 0) t_end_ns_ = std::max(t_end_ns_, t_ns);
 }
 
@@ -264,17 +264,11 @@ void TrialModel::EndBatch(bool force_align) {
 void TrialModel::Align() {
   for (auto& [id, robot] : robots_) {
     analysis::PoseTrack odom, truth;
-    for (const PathPoint& p : robot->odom.points()) odom.Add({p.t_ns, p.x_m, p.y_m, p.yaw_rad});
-    for (const PathPoint& p : robot->truth.points()) truth.Add({p.t_ns, p.x_m, p.y_m, p.yaw_rad});
+    for (const PathPoint& p : robot->odom.points()) odom.Add(p);
+    for (const PathPoint& p : robot->truth.points()) truth.Add(p);
     // The newest raw sample too, so a short trial aligns up to its end.
-    if (robot->odom.head()) {
-      const PathPoint& h = *robot->odom.head();
-      odom.Add({h.t_ns, h.x_m, h.y_m, h.yaw_rad});
-    }
-    if (robot->truth.head()) {
-      const PathPoint& h = *robot->truth.head();
-      truth.Add({h.t_ns, h.x_m, h.y_m, h.yaw_rad});
-    }
+    if (robot->odom.head()) odom.Add(*robot->odom.head());
+    if (robot->truth.head()) truth.Add(*robot->truth.head());
     odom.Sort();
     truth.Sort();
     robot->alignment = analysis::AlignRobot(id, odom, truth, options_.alignment);
