@@ -226,6 +226,7 @@ class ChildProcess {
     return output_.find(text) != std::string::npos;
   }
   bool WaitReady() { return WaitForOutput("ready"); }
+  pid_t pid() const { return pid_; }
   void Kill() {
     common::KillChild(pid_);
     pid_ = -1;
@@ -262,6 +263,12 @@ class WriterProcess : public ChildProcess {
       : ChildProcess(HelperArgs(vendor, domain, robot_id, config), std::move(env)) {}
 };
 
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
 // Killing the writer process is seen by the reader within 2 s, both as a
 // liveliness change and as the loss of its status instance. (Across hosts
 // the virtual lab asserts 1.5 s: vlab.kill.*, vlab.idlekill.*.)
@@ -296,6 +303,43 @@ TEST(Liveliness, KilledFastDdsWriterSeenByFastDds) { ExpectKilledWriterReported(
 TEST(Liveliness, KilledCycloneWriterSeenByCyclone) { ExpectKilledWriterReported(kCyclone, kCyclone, 23); }
 TEST(Liveliness, KilledFastDdsWriterSeenByCyclone) { ExpectKilledWriterReported(kFast, kCyclone, 24); }
 TEST(Liveliness, KilledCycloneWriterSeenByFastDds) { ExpectKilledWriterReported(kCyclone, kFast, 25); }
+
+// A Fast DDS writer whose liveliness lapses while its participant is still
+// within its lease (a process stalled for 2 s, a participant lease of 5 s from
+// its profile) is not reported lost: Fast DDS 2.9 asserts every remote
+// AUTOMATIC writer at once on any participant's liveliness message, so one
+// lapse says nothing about one writer (a single stall of that traffic once made
+// every robot "lost" in the same millisecond). Loss is the writer's removal:
+// its participant's lease running out, or the writer going away.
+constexpr const char* kFastLongLease = R"(<?xml version="1.0" encoding="UTF-8" ?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <participant profile_name="long_lease" is_default_profile="true">
+    <rtps><builtin><discovery_config>
+      <leaseDuration><sec>5</sec></leaseDuration>
+      <leaseAnnouncement><nanosec>100000000</nanosec></leaseAnnouncement>
+    </discovery_config></builtin></rtps>
+  </participant>
+</profiles>
+)";
+
+TEST(Liveliness, StalledFastDdsWriterWithinItsParticipantLeaseIsNotLost) {
+  auto r = Make(kFast, 144, "ground_station");
+  Collector<wire::AgentStatus> status(*r);
+  WriterProcess child(kFast, 144, "stalled", WriteTempFile("swarm_dds_long_lease.xml", kFastLongLease));
+  ASSERT_TRUE(child.WaitReady());
+  ASSERT_TRUE(status.WaitUntil([&] {
+    return !status.samples_locked().empty() && !status.liveliness_locked().empty() &&
+           status.liveliness_locked().back().alive_count >= 1;
+  }, 30s)) << "writer process never seen alive";
+  ASSERT_EQ(kill(child.pid(), SIGSTOP), 0);
+  // The writer's 1 s liveliness lease lapses; its participant's 5 s does not.
+  const bool lapsed = status.WaitUntil([&] { return status.liveliness_locked().back().not_alive_count >= 1; }, 4s);
+  ASSERT_EQ(kill(child.pid(), SIGCONT), 0);
+  ASSERT_TRUE(lapsed) << "the writer's liveliness never lapsed: the case was not exercised";
+  EXPECT_TRUE(status.WaitUntil([&] { return status.liveliness_locked().back().alive_count >= 1; }, 10s))
+      << "liveliness never came back";
+  EXPECT_TRUE(status.lost().empty()) << "reported lost: " << status.lost().front();
+}
 
 // A writer on one domain is not seen on another; a reader on the writer's own
 // domain is the control that the writer did publish.
@@ -345,9 +389,13 @@ void ExpectUnregisterReported(Vendor vendor, int domain) {
 TEST(InstanceLost, UnregisterFastDds) { ExpectUnregisterReported(kFast, 30); }
 TEST(InstanceLost, UnregisterCyclone) { ExpectUnregisterReported(kCyclone, 31); }
 
-// A writer that goes away cleanly (agent shutdown) is reported as the loss of
-// its instances, across vendors too.
-void ExpectWriterGoneReported(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+// A writer that goes away cleanly is reported as the loss of its instances,
+// across vendors too. `with_participant`: the participant goes too (an agent
+// shutting down). A Fast DDS 2.9 reader does not see a Cyclone writer's own
+// deletion while the Cyclone participant lives on (it never unmatches it;
+// docs/design.md section 12), so that direction is tested as the agent's
+// shutdown, writer and participant.
+void ExpectWriterGoneReported(Vendor writer_vendor, Vendor reader_vendor, int domain, bool with_participant) {
   auto w = Make(writer_vendor, domain, "agent");
   auto r = Make(reader_vendor, domain, "gs");
   Collector<wire::AgentStatus> collector(*r);
@@ -356,20 +404,15 @@ void ExpectWriterGoneReported(Vendor writer_vendor, Vendor reader_vendor, int do
   ASSERT_TRUE(writer->Write(status));
   ASSERT_TRUE(collector.WaitForSamples(1, 30s));
   writer.reset();
+  if (with_participant) w.reset();
   ASSERT_TRUE(collector.WaitUntil([&] { return !collector.lost_locked().empty(); }, 30s));
   EXPECT_EQ(collector.lost().front(), status.robot_id);
 }
 
-TEST(InstanceLost, WriterGoneFastToCyclone) { ExpectWriterGoneReported(kFast, kCyclone, 32); }
-TEST(InstanceLost, WriterGoneCycloneToFast) { ExpectWriterGoneReported(kCyclone, kFast, 33); }
+TEST(InstanceLost, WriterGoneFastToCyclone) { ExpectWriterGoneReported(kFast, kCyclone, 32, false); }
+TEST(InstanceLost, AgentGoneCycloneToFast) { ExpectWriterGoneReported(kCyclone, kFast, 33, true); }
 
 // --- vendor configuration passthrough --------------------------------------
-
-std::string WriteTempFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // A Fast DDS profile that keeps only the shared-memory transport. Its
 // participant can no longer reach Cyclone DDS (UDP only), so a Cyclone reader

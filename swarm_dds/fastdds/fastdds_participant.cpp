@@ -90,7 +90,9 @@ void ApplyDurableDepth(const QosSpec& spec, fdds::DataWriterQos& qos) {
 // Fast DDS 2.9 reports an AUTOMATIC-liveliness writer of a killed process
 // (kill -9, cable pulled) as not alive only when its participant's lease
 // expires: 20 s by default, whatever the writer's own 1 s lease says (seen in
-// the virtual lab: 20 s for Fast DDS, 1.0 s for Cyclone). So the participant
+// the virtual lab: 20 s for Fast DDS, 1.0 s for Cyclone), because any other
+// participant's liveliness message asserts it too (FastReader's
+// on_liveliness_changed says more). So the participant
 // lease is the agent-loss deadline, and is set to the status topic's: 1 s,
 // announced every 100 ms, so a lease runs out only after 10 announcements in
 // a row are lost (at 20 % loss per frame: 1e-7 per 100 ms window). A
@@ -278,7 +280,13 @@ class FastReader final : public RawReader, private fdds::DataReaderListener {
       change.alive_delta = status.alive_count_change;
       callbacks_.on_liveliness(change);
     }
-    if (status.not_alive_count_change > 0) ReportLostOfWriter(status.last_publication_handle);
+    // Not a loss: Fast DDS 2.9 asserts every remote AUTOMATIC writer together
+    // whenever any participant's liveliness message arrives (LivelinessManager::
+    // assert_liveliness), so all writers' leases run in step and one stall of
+    // that traffic lapses every writer in the same millisecond, healthy ones
+    // included, and a dead writer stays "alive" while any other participant
+    // speaks. The writer's removal (its participant's lease, or the writer
+    // going away: on_subscription_matched) is the loss.
   }
 
   void WarnRefused(const std::string& key) {
@@ -289,9 +297,9 @@ class FastReader final : public RawReader, private fdds::DataReaderListener {
   }
 
   // Fast DDS 2.9 marks instances NOT_ALIVE_NO_WRITERS when their writer
-  // loses liveliness or goes away, but delivers no sample for it (Cyclone
-  // does). So the reader remembers each instance's last writer and reports
-  // the writer's instances itself.
+  // goes away, but delivers no sample for it (Cyclone does). So the reader
+  // remembers each instance's last writer and reports the writer's instances
+  // itself.
   void ReportLostOfWriter(const fdds::InstanceHandle_t& writer) {
     ReportLost([&](const fdds::InstanceHandle_t&, const Instance& i) { return i.writer == writer; });
   }
