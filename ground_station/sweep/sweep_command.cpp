@@ -59,6 +59,21 @@ std::optional<SweepSpec> LoadOrSay(const std::string& path, const std::string& c
   }
 }
 
+// Runs `body` (which returns the exit code) and turns what it throws into
+// one, with "<command>: ..." on stderr: an invalid spec 3, anything else 1.
+template <typename Body>
+int ExitCodeOf(const char* command, Body&& body) {
+  try {
+    return body();
+  } catch (const spec::SpecError& e) {
+    std::cerr << command << ": invalid sweep spec: " << e.what() << "\n";
+    return kExitBadSpec;
+  } catch (const std::exception& e) {
+    std::cerr << command << ": " << e.what() << "\n";
+    return kExitError;
+  }
+}
+
 double Load1() {
   std::ifstream in("/proc/loadavg");
   double l = -1.0;
@@ -147,7 +162,7 @@ int RunSweepCommand(const SweepArgs& args) {
   const std::optional<SweepSpec> loaded = LoadOrSay(args.spec_path, "sweep");
   if (!loaded) return kExitBadSpec;
   const SweepSpec& sweep = *loaded;
-  try {
+  return ExitCodeOf("sweep", [&] {
     SweepOptions options;
     options.reps = args.reps;
     options.jobs = args.jobs;
@@ -166,17 +181,11 @@ int RunSweepCommand(const SweepArgs& args) {
                 s.run, s.wall_s > 0 ? static_cast<double>(s.run) / s.wall_s : 0.0, s.skipped, s.failed, args.jobs, load);
     std::fflush(stdout);
     return s.failed > 0 ? kExitError : kExitOk;
-  } catch (const spec::SpecError& e) {
-    std::cerr << "sweep: invalid sweep spec: " << e.what() << "\n";
-    return kExitBadSpec;
-  } catch (const std::exception& e) {
-    std::cerr << "sweep: " << e.what() << "\n";
-    return kExitError;
-  }
+  });
 }
 
 int RunMergeCommand(const MergeArgs& args) {
-  try {
+  return ExitCodeOf("sweep merge", [&] {
     std::vector<std::filesystem::path> dirs(args.shard_dirs.begin(), args.shard_dirs.end());
     MergeOptions options;
     options.partial = args.partial;
@@ -190,13 +199,7 @@ int RunMergeCommand(const MergeArgs& args) {
     WriteAndPrintOutputs(sweep, args.out, !args.no_figures, args.jobs);
     std::cout << "merged " << dirs.size() << " shard directories: " << (m ? m->trials : 0) << " trials\n";
     return kExitOk;
-  } catch (const spec::SpecError& e) {
-    std::cerr << "sweep merge: invalid sweep spec: " << e.what() << "\n";
-    return kExitBadSpec;
-  } catch (const std::exception& e) {
-    std::cerr << "sweep merge: " << e.what() << "\n";
-    return kExitError;
-  }
+  });
 }
 
 int RunSubmitCommand(const SlurmOptions& options) {
