@@ -45,20 +45,23 @@ std::string OpenSslError() {
   return buf;
 }
 
-X509Ptr ReadCertificate(const std::string& dir, const std::string& path) {
+// The one PEM object in the file at `path`, read by OpenSSL's `read`
+// (PEM_read_bio_X509, PEM_read_bio_PrivateKey); `what` names it in the error.
+template <typename Ptr, typename Read>
+Ptr ReadPem(const std::string& dir, const std::string& path, Read read, const char* what) {
   std::unique_ptr<BIO, decltype(&BIO_free)> bio(BIO_new_file(path.c_str(), "r"), BIO_free);
   if (!bio) throw Bad(dir, "cannot open " + path);
-  X509Ptr cert(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
-  if (!cert) throw Bad(dir, path + " is not a PEM certificate (" + OpenSslError() + ")");
-  return cert;
+  Ptr object(read(bio.get(), nullptr, nullptr, nullptr));
+  if (!object) throw Bad(dir, path + " is not " + what + " (" + OpenSslError() + ")");
+  return object;
+}
+
+X509Ptr ReadCertificate(const std::string& dir, const std::string& path) {
+  return ReadPem<X509Ptr>(dir, path, PEM_read_bio_X509, "a PEM certificate");
 }
 
 KeyPtr ReadPrivateKey(const std::string& dir, const std::string& path) {
-  std::unique_ptr<BIO, decltype(&BIO_free)> bio(BIO_new_file(path.c_str(), "r"), BIO_free);
-  if (!bio) throw Bad(dir, "cannot open " + path);
-  KeyPtr key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
-  if (!key) throw Bad(dir, path + " is not an unencrypted PEM private key (" + OpenSslError() + ")");
-  return key;
+  return ReadPem<KeyPtr>(dir, path, PEM_read_bio_PrivateKey, "an unencrypted PEM private key");
 }
 
 std::string Utc(const ASN1_TIME* t) {
