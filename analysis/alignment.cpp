@@ -13,17 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "analysis/option_checks.h"
+
 namespace swarm::analysis {
 
 void AlignmentOptions::Validate() const {
-  if (!(max_gap_s > 0.0) || !std::isfinite(max_gap_s)) throw std::invalid_argument("alignment.max_gap_s must be > 0");
+  RequirePositive(max_gap_s, "alignment.max_gap_s");
   if (min_pairs < 3) throw std::invalid_argument("alignment.min_pairs must be >= 3");
-  if (!(min_extent_m > 0.0) || !std::isfinite(min_extent_m)) {
-    throw std::invalid_argument("alignment.min_extent_m must be > 0");
-  }
-  if (!(scale_window_s >= 0.0) || !std::isfinite(scale_window_s)) {
-    throw std::invalid_argument("alignment.scale_window_s must be >= 0");
-  }
+  RequirePositive(min_extent_m, "alignment.min_extent_m");
+  RequireNonNegative(scale_window_s, "alignment.scale_window_s");
 }
 
 const char* ToString(AlignmentStatus status) {

@@ -5,20 +5,17 @@
 #include <limits>
 #include <stdexcept>
 
+#include "analysis/option_checks.h"
+
 namespace swarm::analysis {
 
 void CoverageOptions::Validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("coverage.") + name + " must be > 0");
-  };
-  positive(cell_m, "cell_m");
-  positive(robot_radius_m, "robot_radius_m");
-  positive(max_gap_s, "max_gap_s");
-  positive(series_period_s, "series_period_s");
+  RequirePositive(cell_m, "coverage.cell_m");
+  RequirePositive(robot_radius_m, "coverage.robot_radius_m");
+  RequirePositive(max_gap_s, "coverage.max_gap_s");
+  RequirePositive(series_period_s, "coverage.series_period_s");
   if (!(target > 0.0 && target <= 1.0)) throw std::invalid_argument("coverage.target must be in (0, 1]");
-  if (!(wall_clearance_m >= 0.0) || !std::isfinite(wall_clearance_m)) {
-    throw std::invalid_argument("coverage.wall_clearance_m must be >= 0");
-  }
+  RequireNonNegative(wall_clearance_m, "coverage.wall_clearance_m");
 }
 
 bool InsidePolygon(const std::vector<Point2>& polygon, double x, double y) {

@@ -4,15 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/option_checks.h"
+
 namespace swarm::analysis {
 
 void EventOptions::Validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("events.") + name + " must be > 0");
-  };
-  positive(near_robot_m, "near_robot_m");
-  positive(escape_distance_m, "escape_distance_m");
-  positive(max_gap_s, "max_gap_s");
+  RequirePositive(near_robot_m, "events.near_robot_m");
+  RequirePositive(escape_distance_m, "events.escape_distance_m");
+  RequirePositive(max_gap_s, "events.max_gap_s");
 }
 
 const char* EventKindName(wire::EventKind kind) {
