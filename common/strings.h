@@ -17,4 +17,21 @@ inline std::string JoinWithCommas(const std::vector<std::string>& items) {
   return out;
 }
 
+// `text` cut at every `separator`: "a.b" -> {"a", "b"}, "" -> {""}, "a," ->
+// {"a", ""} (as many items as separators plus one).
+inline std::vector<std::string> SplitAt(const std::string& text, char separator) {
+  std::vector<std::string> items;
+  std::string item;
+  for (char c : text) {
+    if (c == separator) {
+      items.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  items.push_back(item);
+  return items;
+}
+
 }  // namespace swarm::common

@@ -13,5 +13,13 @@ TEST(Strings, JoinWithCommasKeepsEveryItemsPlace) {
   EXPECT_EQ(JoinWithCommas({"", "x", "", ""}), ",x,,");
 }
 
+TEST(Strings, SplitAtGivesOneMoreItemThanSeparators) {
+  EXPECT_EQ(SplitAt("", '.'), (std::vector<std::string>{""}));
+  EXPECT_EQ(SplitAt("controller.rho", '.'), (std::vector<std::string>{"controller", "rho"}));
+  EXPECT_EQ(SplitAt("a,,b,", ','), (std::vector<std::string>{"a", "", "b", ""}));
+  // The inverse of JoinWithCommas.
+  EXPECT_EQ(JoinWithCommas(SplitAt(",x,,", ',')), ",x,,");
+}
+
 }  // namespace
 }  // namespace swarm::common

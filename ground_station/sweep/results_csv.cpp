@@ -32,19 +32,10 @@ int ResultsTable::MetricIndex(const std::string& name) const {
 
 namespace {
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
+// A row's cells; carriage returns (a file edited on Windows) are dropped.
+std::vector<std::string> SplitCsv(std::string line) {
+  std::erase(line, '\r');
+  return common::SplitAt(line, ',');
 }
 
 bool ParseNumber(const std::string& s, double* out) {

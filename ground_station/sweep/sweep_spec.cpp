@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/hash.h"
+#include "common/strings.h"
 #include "spec/spec_loader.h"
 #include "spec/yaml_map.h"
 
@@ -59,21 +60,6 @@ std::string BlankSweepSection(const std::string& text) {
   return out.str();
 }
 
-std::vector<std::string> SplitKey(const std::string& key) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : key) {
-    if (c == '.') {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  parts.push_back(cur);
-  return parts;
-}
-
 // Sets `key` (dotted map path) in `root` to `value`; "robots.count" keeps the
 // first N robot slots. Returns an error message, empty on success.
 std::string SetKey(YAML::Node root, const std::string& key, const YAML::Node& value) {
@@ -94,7 +80,7 @@ std::string SetKey(YAML::Node root, const std::string& key, const YAML::Node& va
     root["robots"] = kept;
     return "";
   }
-  const std::vector<std::string> parts = SplitKey(key);
+  const std::vector<std::string> parts = common::SplitAt(key, '.');
   YAML::Node node;
   node.reset(root);
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
