@@ -52,8 +52,9 @@ struct SingleTrialsRequest {
 };
 
 // Groups DIR/results.csv's values of `column` by the first swept key, one
-// series per combination of the other keys (trials with an empty cell left
-// out), draws single trials per series with the spec's thesis values as the
+// series per combination of the other keys (an empty cell of a censorable
+// column, T95 or escape time, ranks above every observed value as in
+// summary.h; of another column it is left out), draws single trials per series with the spec's thesis values as the
 // reference (when every group of the series has a numeric one), and writes
 // DIR/single_trials_<column>.md (the table and the chances) and .png (every
 // trial as a dot, medians as bars, thesis as crosses). Returns the paths.

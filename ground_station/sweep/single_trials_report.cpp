@@ -3,6 +3,7 @@
 // strip figure.
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -27,7 +28,18 @@ struct Series {
   std::vector<std::string> thesis;         // per first-key value, as written ("" = none)
 };
 
+// An empty cell of a censorable column (T95, escape time: the event did not
+// happen before the cap) is ranked above every observed value, as in
+// summary.h: +infinity. Other empty cells are left out.
+bool Censorable(const SweepSpec& sweep, const std::string& column) {
+  for (const MainMetric& m : TableMetrics(sweep)) {
+    if (m.column == column && m.censorable) return true;
+  }
+  return false;
+}
+
 std::vector<Series> GroupSeries(const SweepSpec& sweep, const ResultsTable& results, int column, double scale) {
+  const bool censorable = Censorable(sweep, results.metric_columns[static_cast<size_t>(column)]);
   const size_t k = sweep.params[0].values.size();
   std::map<std::string, size_t> index;  // label -> series
   std::vector<Series> out;
@@ -47,10 +59,21 @@ std::vector<Series> GroupSeries(const SweepSpec& sweep, const ResultsTable& resu
     s.thesis[g] = ThesisAt(sweep, values);
     for (const ResultRow& r : results.rows) {
       const std::optional<double>& v = r.metrics[static_cast<size_t>(column)];
-      if (r.params == values && v) s.values[g].push_back(*v * scale);
+      if (r.params != values) continue;
+      if (v) s.values[g].push_back(*v * scale);
+      if (!v && censorable) s.values[g].push_back(std::numeric_limits<double>::infinity());
     }
   }
   return out;
+}
+
+// Median of one group (censored values are +infinity: summary.h's ranking).
+double Median(const std::vector<double>& values) {
+  std::vector<std::optional<double>> v;
+  for (double x : values) v.push_back(std::isinf(x) ? std::nullopt : std::optional<double>(x));
+  const Summary s = Summarize(v, true);
+  if (!s.median) return 0.0;
+  return s.median->censored ? std::numeric_limits<double>::infinity() : s.median->value;
 }
 
 // The series' thesis values when every group has a numeric one, else empty.
@@ -72,6 +95,7 @@ std::string Percent(double share) {
 }
 
 std::string Number(double v) {
+  if (std::isinf(v)) return "censored";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f", v);
   return buf;
@@ -83,9 +107,7 @@ void WriteSeriesTable(std::ostringstream& md, const SweepSpec& sweep, const Seri
      << " | trials | median | single trials min - max | largest of the single trials in | thesis |\n"
         "|---|---|---|---|---|---|\n";
   for (size_t g = 0; g < key.values.size(); ++g) {
-    std::vector<std::optional<double>> v(s.values[g].begin(), s.values[g].end());
-    const Summary sum = Summarize(v, false);
-    md << "| " << key.values[g] << " | " << s.values[g].size() << " | " << FormatQuantile(sum.median, 0, "")
+    md << "| " << key.values[g] << " | " << s.values[g].size() << " | " << Number(Median(s.values[g]))
        << " | " << Number(c.min[g]) << " - " << Number(c.max[g]) << " | " << Percent(c.largest_share[g]) << " | "
        << (s.thesis[g].empty() ? "-" : s.thesis[g]) << " |\n";
   }
@@ -98,15 +120,17 @@ void WriteSeriesTable(std::ostringstream& md, const SweepSpec& sweep, const Seri
      << Percent(*c.same_order_as_reference) << ".\n";
 }
 
-// Every trial as a dot (spread sideways by rep), the median as a bar, the
-// thesis as a cross; one colour per series.
+// Every trial as a dot (spread sideways by rep; censored ones are not drawn),
+// the median as a bar, the thesis as a cross; one colour per series.
 cv::Mat DrawStrips(const SweepSpec& sweep, const std::vector<Series>& series, const std::string& y_label) {
   const SweepParam& key = sweep.params[0];
   const size_t k = key.values.size();
   double lo = 1e300, hi = -1e300;
   for (const Series& s : series) {
     for (const auto& g : s.values) {
-      for (double v : g) lo = std::min(lo, v), hi = std::max(hi, v);
+      for (double v : g) {
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+      }
     }
     for (double t : Reference(s)) lo = std::min(lo, t), hi = std::max(hi, t);
   }
@@ -128,11 +152,11 @@ cv::Mat DrawStrips(const SweepSpec& sweep, const std::vector<Series>& series, co
       const double x0 = static_cast<double>(g) - 0.35 + width * static_cast<double>(si);
       const size_t n = s.values[g].size();
       for (size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.values[g][i])) continue;  // censored: counted in the table, not drawn
         ax.Dot(x0 + width * (0.15 + 0.7 * static_cast<double>(i) / std::max<size_t>(1, n - 1)), s.values[g][i], 3, c);
       }
-      std::vector<std::optional<double>> v(s.values[g].begin(), s.values[g].end());
-      const Summary sum = Summarize(v, false);
-      if (sum.median) ax.Polyline({{x0, sum.median->value}, {x0 + width, sum.median->value}}, c, 3);
+      const double median = Median(s.values[g]);
+      if (!s.values[g].empty() && std::isfinite(median)) ax.Polyline({{x0, median}, {x0 + width, median}}, c, 3);
       if (!ref.empty()) ax.Cross(x0 + 0.5 * width, ref[g], 7, c, 2);
     }
     legend.emplace_back(s.label, c);

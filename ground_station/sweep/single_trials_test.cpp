@@ -106,6 +106,31 @@ TEST(SingleTrials, ReportOfASweepDirectoryNamesTheThesisChances) {
   EXPECT_NE(md.str().find("largest is at robots.count = 2"), std::string::npos) << md.str();
   req.column = "no_such_column";
   EXPECT_THROW(WriteSingleTrials(sweep, dir, req), std::invalid_argument);
+
+  // T95 is censorable: robots.count 3's empty cells (never reached 95 %)
+  // rank above every observed T95, so 3 is always the largest, not left out.
+  const int t95 = table.MetricIndex("t95_s");
+  std::filesystem::remove(dir / "results.csv");
+  {
+    ResultsWriter w(dir / "results.csv", table);
+    int rep = 0;
+    for (const std::string count : {"1", "2", "3"}) {
+      for (int i = 0; i < 2; ++i) {
+        ResultRow r;
+        r.params = {count};
+        r.rep = rep++;
+        r.metrics.assign(table.metric_columns.size(), std::nullopt);
+        if (count != "3") r.metrics[static_cast<size_t>(t95)] = 100.0 + rep;
+        w.Append(r);
+      }
+    }
+  }
+  req.column = "t95_s";
+  req.scale = 1.0;
+  std::ifstream t(WriteSingleTrials(sweep, dir, req)[0]);
+  std::stringstream tmd;
+  tmd << t.rdbuf();
+  EXPECT_NE(tmd.str().find("| 3 | 2 | censored | censored - censored | 100.0 % |"), std::string::npos) << tmd.str();
 }
 
 }  // namespace
