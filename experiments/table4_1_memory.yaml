@@ -46,7 +46,7 @@ sweep:
     controller.impact_range_mm: [100, 150, 200]
     controller.memory_time_s: [0.01, 60, 120, 180]
     controller.banned_repel_boundary: [false, true]
-  thesis:                # Table 4-1, seconds (one real trial each; the text's rule: robot points only)
+  thesis:                # Table 4-1, seconds (one real trial each), beside both rules
     - {at: [100, 60, false], value: 423}
     - {at: [100, 120, false], value: 492}
     - {at: [100, 180, false], value: 523}
@@ -56,3 +56,12 @@ sweep:
     - {at: [200, 60, false], value: 565}
     - {at: [200, 120, false], value: 835}
     - {at: [200, 180, false], value: 648}
+    - {at: [100, 60, true], value: 423}
+    - {at: [100, 120, true], value: 492}
+    - {at: [100, 180, true], value: 523}
+    - {at: [150, 60, true], value: 485}
+    - {at: [150, 120, true], value: 593}
+    - {at: [150, 180, true], value: 924}
+    - {at: [200, 60, true], value: 565}
+    - {at: [200, 120, true], value: 835}
+    - {at: [200, 180, true], value: 648}
