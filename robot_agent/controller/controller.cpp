@@ -52,13 +52,22 @@ double BoundaryRangeM(const Params& p) {
 struct Controller::Tick {
   wire::Pose2D pose_odom;
   std::vector<Event>* events;
-  // At most one banned-area repel per tick: a repel turn that rounds to zero
-  // ticks (a point at almost 90 deg) must not re-trigger within the same tick.
+  const CollisionMemory* memory;  // every event carries its size when added
+  // At most one banned-area repel per tick (RepelBanned).
   bool banned_repelled = false;
   Event& Add(EventKind kind) {
     Event& e = events->emplace_back();
     e.kind = kind;
     e.pose_odom = pose_odom;
+    e.memory_size = static_cast<uint32_t>(memory->points().size());
+    return e;
+  }
+  // An event about a collision point (odom frame).
+  Event& AddPoint(EventKind kind, double x_m, double y_m, ObstacleKind obstacle_kind) {
+    Event& e = Add(kind);
+    e.point_x_m = x_m;
+    e.point_y_m = y_m;
+    e.obstacle_kind = obstacle_kind;
     return e;
   }
 };
@@ -80,16 +89,12 @@ StepOutput Controller::Step(const SensorFrame& frame) {
     }
     odometry_.IntegrateSteps(*frame.steps);
   }
-  Tick tick{odometry_.pose(), &out.events};
+  Tick tick{odometry_.pose(), &out.events, &memory_};
 
   // State 4 (appendix updatememory): escape flags, countdowns, forgetting.
   for (const MemoryChange& change : memory_.Update(tick.pose_odom.x_m, tick.pose_odom.y_m)) {
-    Event& e = tick.Add(change.kind == MemoryChange::Kind::kEscaped ? EventKind::kPointEscaped
-                                                                    : EventKind::kPointForgotten);
-    e.point_x_m = change.point.x_m;
-    e.point_y_m = change.point.y_m;
-    e.obstacle_kind = change.point.kind;
-    e.memory_size = static_cast<uint32_t>(memory_.points().size());
+    tick.AddPoint(change.kind == MemoryChange::Kind::kEscaped ? EventKind::kPointEscaped : EventKind::kPointForgotten,
+                  change.point.x_m, change.point.y_m, change.point.kind);
   }
 
   out.command = Decide(frame, tick);
@@ -131,132 +136,161 @@ void Controller::StartMove(double distance_m, bool repel) {
   debouncer_.Reset();
 }
 
+// The FSM's instantaneous states (choose angle, choose step, a finished
+// move) chain within the tick: each phase below either returns the tick's
+// command or moves to another state and returns nullopt, and a handful of
+// passes always suffices.
 WheelCommand Controller::Decide(const SensorFrame& frame, Tick& tick) {
-  // Instantaneous states chain within the tick; a handful of passes always
-  // suffices (each pass either returns or moves to a state that returns).
   for (int pass = 0; pass < 8; ++pass) {
-    switch (state_) {
-      case FsmState::kChooseAngle:  // 1.a
-        StartTurn(SampleWrappedCauchyRad(params_.rho, params_.dead_band_rad, rng_), FsmState::kTurning);
-        continue;
-
-      case FsmState::kTurning:  // 1.b
-        if (ticks_left_ > 0) {
-          --ticks_left_;
-          return TurnCommand();
-        }
-        state_ = FsmState::kChooseStep;
-        continue;
-
-      case FsmState::kChooseStep:  // 2.a
-        StartMove(SampleStepLengthM(params_.step_lambda_m, params_.step_min_m, params_.step_max_m, rng_),
-                  /*repel=*/false);
-        continue;
-
-      case FsmState::kMoving:  // 2.b, and 3.c / 5.b
-      case FsmState::kRepelMove:
-      case FsmState::kDebounce: {
-        if (ticks_left_ == 0) {  // moved the whole distance
-          debouncer_.Reset();
-          state_ = FsmState::kChooseAngle;
-          continue;
-        }
-        // 3.a: IR only while moving forward; obstacles come first.
-        const std::optional<int> sensor = debouncer_.Update(frame.ir);
-        if (sensor && !RepelsObstacleAt(params_, *sensor)) {
-          // Heading-concerning, obstacle at >= 90 deg: not in the way, no repel.
-          state_ = move_is_repel_ ? FsmState::kRepelMove : FsmState::kMoving;
-          --ticks_left_;
-          return Forward();
-        }
-        if (sensor) {
-          sensor_ = *sensor;
-          Event& e = tick.Add(EventKind::kObstacleConfirmed);
-          e.sensor = static_cast<int16_t>(sensor_);
-          e.memory_size = static_cast<uint32_t>(memory_.points().size());
-          StartTurn(FaceTurnRad(sensor_), FsmState::kFaceObstacle);
-          continue;
-        }
-        if (debouncer_.confirming()) {
-          state_ = FsmState::kDebounce;
-          --ticks_left_;
-          return Forward();
-        }
-        // 5.a: nothing sensed; an escaped remembered point ahead is repelled.
-        const BannedBearing bearing =
-            params_.banned_turn == wire::BannedTurn::kAppendix ? BannedBearing::kAppendix : BannedBearing::kRelative;
-        const std::optional<BannedHit> hit =
-            tick.banned_repelled ? std::nullopt
-                                 : memory_.FindBanned(tick.pose_odom, params_.banned_repel_boundary, bearing);
-        if (hit) {
-          tick.banned_repelled = true;
-          const MemoryPoint& p = memory_.points()[hit->index];
-          const double angle = BannedRepelTurnRad(params_.banned_turn, hit->bearing_rad);
-          Event& e = tick.Add(EventKind::kRepelBanned);
-          e.point_x_m = p.x_m;
-          e.point_y_m = p.y_m;
-          e.obstacle_kind = p.kind;
-          e.angle_rad = angle;
-          e.memory_size = static_cast<uint32_t>(memory_.points().size());
-          braitenberg_active_ = false;
-          StartRepelTurn(angle, RepelDistanceM());
-          continue;
-        }
-        state_ = move_is_repel_ ? FsmState::kRepelMove : FsmState::kMoving;
-        --ticks_left_;
-        return Forward();
-      }
-
-      case FsmState::kFaceObstacle:  // 3.b, Table 3-1
-        if (ticks_left_ > 0) {
-          --ticks_left_;
-          return TurnCommand();
-        }
-        state_ = FsmState::kCameraWait;
-        camera_wait_ticks_ = 0;
-        return {0.0, 0.0, /*camera_request=*/true};
-
-      case FsmState::kCameraWait:
-        if (frame.camera != CameraClass::kNone) {
-          ClassifyAndRepel(frame.camera, tick);
-          continue;
-        }
-        if (++camera_wait_ticks_ >= params_.camera_timeout_ticks) {
-          ClassifyAndRepel(CameraClass::kNone, tick);
-          continue;
-        }
-        return {0.0, 0.0, false};
-
-      case FsmState::kRepelTurn:  // 3.b / 5.a
-        if (braitenberg_active_) {
-          // Driven by the IR until the front is clear and the robot has turned
-          // at least 90 deg, or a full half turn's worth of time at most twice.
-          const double turn_wheel_m_s = params_.turn_rate_rad_s * params_.axle_m / 2.0;
-          const bool clear = !WinningSensor(frame.ir, params_.ir_threshold).has_value();
-          const int64_t max_ticks = 2 * RoundTicks(kPi / (params_.turn_rate_rad_s * kTickS));
-          if ((clear && std::abs(braitenberg_turned_rad_) >= kPi / 2.0) ||
-              std::abs(braitenberg_turned_rad_) >= kPi || braitenberg_ticks_ >= max_ticks) {
-            braitenberg_active_ = false;
-            StartMove(repel_move_m_, /*repel=*/true);
-            continue;
-          }
-          const WheelSpeeds w = BraitenbergWheels(frame.ir, params_.braitenberg_gain, turn_wheel_m_s);
-          braitenberg_turned_rad_ += (w.right_m_s - w.left_m_s) / params_.axle_m * kTickS;
-          ++braitenberg_ticks_;
-          return {w.left_m_s, w.right_m_s, false};
-        }
-        if (ticks_left_ > 0) {
-          --ticks_left_;
-          return TurnCommand();
-        }
-        StartMove(repel_move_m_, /*repel=*/true);  // 3.c / 5.b: leave the impact range
-        continue;
-
-      case FsmState::kStopped:
-        return {};
-    }
+    if (const std::optional<WheelCommand> command = DecideIn(state_, frame, tick)) return *command;
   }
   return {};  // unreachable with a consistent FSM; stopping is the safe answer
+}
+
+std::optional<WheelCommand> Controller::DecideIn(FsmState state, const SensorFrame& frame, Tick& tick) {
+  switch (state) {
+    case FsmState::kChooseAngle:  // 1.a
+      StartTurn(SampleWrappedCauchyRad(params_.rho, params_.dead_band_rad, rng_), FsmState::kTurning);
+      return std::nullopt;
+    case FsmState::kTurning:  // 1.b
+      return TurnThen(FsmState::kChooseStep);
+    case FsmState::kChooseStep:  // 2.a
+      StartMove(SampleStepLengthM(params_.step_lambda_m, params_.step_min_m, params_.step_max_m, rng_),
+                /*repel=*/false);
+      return std::nullopt;
+    case FsmState::kMoving:  // 2.b, and 3.c / 5.b
+    case FsmState::kRepelMove:
+    case FsmState::kDebounce:
+      return MovePhase(frame, tick);
+    case FsmState::kFaceObstacle:  // 3.b, Table 3-1
+      return FaceObstaclePhase();
+    case FsmState::kCameraWait:
+      return CameraWaitPhase(frame, tick);
+    case FsmState::kRepelTurn:  // 3.b / 5.a
+      return RepelTurnPhase(frame);
+    case FsmState::kStopped:
+      return WheelCommand{};
+  }
+  return WheelCommand{};  // an FSM state outside the enum: stop
+}
+
+// A timed turn in place: one tick of it, or, once done, the next state.
+std::optional<WheelCommand> Controller::TurnThen(FsmState next) {
+  if (ticks_left_ > 0) {
+    --ticks_left_;
+    return TurnCommand();
+  }
+  state_ = next;
+  return std::nullopt;
+}
+
+// One tick of driving forward in the current move (random step or repel move).
+WheelCommand Controller::MoveOn(FsmState state) {
+  state_ = state;
+  --ticks_left_;
+  return Forward();
+}
+
+// kMoving / kRepelMove / kDebounce: 2.b and 3.c / 5.b.
+std::optional<WheelCommand> Controller::MovePhase(const SensorFrame& frame, Tick& tick) {
+  const FsmState moving = move_is_repel_ ? FsmState::kRepelMove : FsmState::kMoving;
+  if (ticks_left_ == 0) {  // moved the whole distance
+    debouncer_.Reset();
+    state_ = FsmState::kChooseAngle;
+    return std::nullopt;
+  }
+  // 3.a: IR only while moving forward; obstacles come first.
+  const std::optional<int> sensor = debouncer_.Update(frame.ir);
+  if (sensor && !RepelsObstacleAt(params_, *sensor)) {
+    // Heading-concerning, obstacle at >= 90 deg: not in the way, no repel.
+    return MoveOn(moving);
+  }
+  if (sensor) {
+    sensor_ = *sensor;
+    Event& e = tick.Add(EventKind::kObstacleConfirmed);
+    e.sensor = static_cast<int16_t>(sensor_);
+    StartTurn(FaceTurnRad(sensor_), FsmState::kFaceObstacle);
+    return std::nullopt;
+  }
+  if (debouncer_.confirming()) return MoveOn(FsmState::kDebounce);
+  // 5.a: nothing sensed; an escaped remembered point ahead is repelled.
+  if (RepelBanned(tick)) return std::nullopt;
+  return MoveOn(moving);
+}
+
+// 5.a: starts the repel turn away from an escaped remembered point ahead, at
+// most once a tick (a repel turn that rounds to zero ticks, a point at almost
+// 90 deg, must not re-trigger within the same tick). Returns whether it did.
+bool Controller::RepelBanned(Tick& tick) {
+  if (tick.banned_repelled) return false;
+  const BannedBearing bearing =
+      params_.banned_turn == wire::BannedTurn::kAppendix ? BannedBearing::kAppendix : BannedBearing::kRelative;
+  const std::optional<BannedHit> hit = memory_.FindBanned(tick.pose_odom, params_.banned_repel_boundary, bearing);
+  if (!hit) return false;
+  tick.banned_repelled = true;
+  const MemoryPoint& p = memory_.points()[hit->index];
+  const double angle = BannedRepelTurnRad(params_.banned_turn, hit->bearing_rad);
+  Event& e = tick.AddPoint(EventKind::kRepelBanned, p.x_m, p.y_m, p.kind);
+  e.angle_rad = angle;
+  braitenberg_active_ = false;
+  StartRepelTurn(angle, RepelDistanceM());
+  return true;
+}
+
+// kFaceObstacle (3.b, Table 3-1): turning to face the obstacle, then a
+// camera request.
+std::optional<WheelCommand> Controller::FaceObstaclePhase() {
+  if (ticks_left_ > 0) {
+    --ticks_left_;
+    return TurnCommand();
+  }
+  state_ = FsmState::kCameraWait;
+  camera_wait_ticks_ = 0;
+  return WheelCommand{0.0, 0.0, /*camera_request=*/true};
+}
+
+// kCameraWait: stopped until the camera answers or camera_timeout_ticks pass
+// (no answer is classified as kNone).
+std::optional<WheelCommand> Controller::CameraWaitPhase(const SensorFrame& frame, Tick& tick) {
+  if (frame.camera != CameraClass::kNone) {
+    ClassifyAndRepel(frame.camera, tick);
+    return std::nullopt;
+  }
+  if (++camera_wait_ticks_ >= params_.camera_timeout_ticks) {
+    ClassifyAndRepel(CameraClass::kNone, tick);
+    return std::nullopt;
+  }
+  return WheelCommand{0.0, 0.0, false};
+}
+
+// kRepelTurn (3.b / 5.a): the timed repel turn, or the Braitenberg drive;
+// then the repel move (3.c / 5.b: leave the impact range).
+std::optional<WheelCommand> Controller::RepelTurnPhase(const SensorFrame& frame) {
+  if (braitenberg_active_) return BraitenbergPhase(frame);
+  if (ticks_left_ > 0) {
+    --ticks_left_;
+    return TurnCommand();
+  }
+  StartMove(repel_move_m_, /*repel=*/true);
+  return std::nullopt;
+}
+
+// Driven by the IR until the front is clear and the robot has turned at least
+// 90 deg, or a full half turn's worth of time at most twice.
+std::optional<WheelCommand> Controller::BraitenbergPhase(const SensorFrame& frame) {
+  const double turn_wheel_m_s = params_.turn_rate_rad_s * params_.axle_m / 2.0;
+  const bool clear = !WinningSensor(frame.ir, params_.ir_threshold).has_value();
+  const int64_t max_ticks = 2 * RoundTicks(kPi / (params_.turn_rate_rad_s * kTickS));
+  if ((clear && std::abs(braitenberg_turned_rad_) >= kPi / 2.0) || std::abs(braitenberg_turned_rad_) >= kPi ||
+      braitenberg_ticks_ >= max_ticks) {
+    braitenberg_active_ = false;
+    StartMove(repel_move_m_, /*repel=*/true);
+    return std::nullopt;
+  }
+  const WheelSpeeds w = BraitenbergWheels(frame.ir, params_.braitenberg_gain, turn_wheel_m_s);
+  braitenberg_turned_rad_ += (w.right_m_s - w.left_m_s) / params_.axle_m * kTickS;
+  ++braitenberg_ticks_;
+  return WheelCommand{w.left_m_s, w.right_m_s, false};
 }
 
 void Controller::ClassifyAndRepel(CameraClass camera, Tick& tick) {
@@ -266,7 +300,6 @@ void Controller::ClassifyAndRepel(CameraClass camera, Tick& tick) {
     e.camera_class = camera;
     e.obstacle_kind = kind;
     e.sensor = static_cast<int16_t>(sensor_);
-    e.memory_size = static_cast<uint32_t>(memory_.points().size());
   }
   // State 4: the collision point, ahead of the robot (it now faces the obstacle).
   // Text: centre + (detect range + radius). Appendix: robots at
@@ -279,27 +312,17 @@ void Controller::ClassifyAndRepel(CameraClass camera, Tick& tick) {
   const double px = tick.pose_odom.x_m + offset_m * std::cos(tick.pose_odom.yaw_rad);
   const double py = tick.pose_odom.y_m + offset_m * std::sin(tick.pose_odom.yaw_rad);
   const bool stored = memory_.Add(px, py, kind);
-  {
-    Event& e = tick.Add(stored ? EventKind::kPointStored : EventKind::kPointDuplicate);
-    e.point_x_m = px;
-    e.point_y_m = py;
-    e.obstacle_kind = kind;
-    e.sensor = static_cast<int16_t>(sensor_);
-    e.memory_size = static_cast<uint32_t>(memory_.points().size());
-  }
+  tick.AddPoint(stored ? EventKind::kPointStored : EventKind::kPointDuplicate, px, py, kind).sensor =
+      static_cast<int16_t>(sensor_);
   // State 3.b: repel angle (or the Braitenberg drive); a dead end, if the
   // escape rule sees one, instead turns the robot out of it.
   const std::optional<double> escape = DeadEndEscapeTurnRad(px, py, tick.pose_odom.yaw_rad);
   const bool braitenberg = !escape && params_.repel_method == wire::RepelMethod::kBraitenberg;
   const double angle = escape ? *escape : braitenberg ? 0.0 : ObstacleRepelTurnRad(params_, sensor_, rng_);
   {
-    Event& e = tick.Add(EventKind::kRepelObstacle);
-    e.point_x_m = px;
-    e.point_y_m = py;
-    e.obstacle_kind = kind;
+    Event& e = tick.AddPoint(EventKind::kRepelObstacle, px, py, kind);
     e.sensor = static_cast<int16_t>(sensor_);
     e.angle_rad = angle;
-    e.memory_size = static_cast<uint32_t>(memory_.points().size());
   }
   StartRepelTurn(angle, escape ? params_.escape_step_m : RepelDistanceM());
   braitenberg_active_ = braitenberg;

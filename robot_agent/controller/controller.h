@@ -125,7 +125,18 @@ class Controller {
 
  private:
   struct Tick;  // the per-tick scratch of Step()
+  // Decide chains the FSM's phases until one returns the tick's command; a
+  // phase returns nullopt when it moved to a state that decides in the same tick.
   WheelCommand Decide(const SensorFrame& frame, Tick& tick);
+  std::optional<WheelCommand> DecideIn(wire::FsmState state, const SensorFrame& frame, Tick& tick);
+  std::optional<WheelCommand> TurnThen(wire::FsmState next);
+  WheelCommand MoveOn(wire::FsmState state);
+  std::optional<WheelCommand> MovePhase(const SensorFrame& frame, Tick& tick);
+  bool RepelBanned(Tick& tick);
+  std::optional<WheelCommand> FaceObstaclePhase();
+  std::optional<WheelCommand> CameraWaitPhase(const SensorFrame& frame, Tick& tick);
+  std::optional<WheelCommand> RepelTurnPhase(const SensorFrame& frame);
+  std::optional<WheelCommand> BraitenbergPhase(const SensorFrame& frame);
   void StartTurn(double angle_rad, wire::FsmState turn_state);
   void StartRepelTurn(double angle_rad, double move_m);
   void StartMove(double distance_m, bool repel);
