@@ -10,6 +10,8 @@ add_library(swarm_epuck_body STATIC
   ${_ep}/epuck_spi_motion.cpp
   ${_ep}/epuck_spi_body.cpp
   ${_ep}/epuck_spi_factory.cpp
+  ${_ep}/fault_latch.cpp
+  ${_ep}/board_body_options.cpp
   # `pipuck`: e-puck2 + Pi-puck over I2C (shares the motion, fault and camera parts)
   ${_ep}/i2c_codec.cpp
   ${_ep}/i2c_dev.cpp

@@ -15,7 +15,7 @@ constexpr int16_t kIrMax = 4095;  // 12-bit ADC
 
 EpuckSpiBody::EpuckSpiBody(const EpuckSpiConfig& config, std::unique_ptr<spi::SpiDevice> device,
                            std::unique_ptr<camera::Camera> camera)
-    : config_(config), device_(std::move(device)), camera_(std::move(camera)) {
+    : config_(config), device_(std::move(device)), camera_(std::move(camera)), fault_("epuck-spi", config.fault) {
   Validate(config_);
   if (!device_) throw std::invalid_argument("EpuckSpiBody: no SPI device");
 }
@@ -50,17 +50,13 @@ spi::Sensors EpuckSpiBody::Transact(const spi::Command& command) {
 }
 
 void EpuckSpiBody::EnterFault(const std::string& why) {
-  faulted_ = true;
   ++readings_.faults;
-  last_fault_ = why;
-  ticks_since_probe_ = 0;
-  good_probes_ = 0;
+  const std::string message = fault_.Enter(why);
   // The dsPIC keeps the last speeds it was given: try to stop it right away
   // (a transient glitch lets this through; a dead link does not, and then
   // nothing on this side can stop the wheels).
   Stop();
-  throw std::runtime_error("epuck-spi: " + why + " (motors stop requested; probing every " +
-                           std::to_string(config_.fault.retry_interval_ticks) + " ticks)");
+  throw std::runtime_error(message);
 }
 
 controller::SensorFrame EpuckSpiBody::ToFrame(const spi::Sensors& sensors) {
@@ -77,26 +73,16 @@ controller::SensorFrame EpuckSpiBody::ToFrame(const spi::Sensors& sensors) {
 }
 
 controller::SensorFrame EpuckSpiBody::Exchange(const controller::WheelCommand& command) {
-  if (faulted_) {
-    if (++ticks_since_probe_ < config_.fault.retry_interval_ticks) {
-      throw std::runtime_error("epuck-spi: faulted (" + last_fault_ + ")");
-    }
-    ticks_since_probe_ = 0;
+  if (fault_.faulted()) {
+    fault_.AwaitProbe();
     spi::Sensors probe;
     try {
       probe = Transact(MotorCommand(0, 0));
     } catch (const spi::SpiError& e) {
       ++readings_.faults;
-      good_probes_ = 0;
-      last_fault_ = e.what();
-      throw std::runtime_error(std::string("epuck-spi: still faulted: ") + e.what());
+      fault_.ProbeFailed(e.what());
     }
-    if (++good_probes_ < config_.fault.recover_after_ok) {
-      throw std::runtime_error("epuck-spi: recovering (" + std::to_string(good_probes_) + "/" +
-                               std::to_string(config_.fault.recover_after_ok) + " good probes)");
-    }
-    faulted_ = false;
-    good_probes_ = 0;
+    fault_.ProbeSucceeded();
     readings_.command = StepCommand{};
     return ToFrame(probe);
   }

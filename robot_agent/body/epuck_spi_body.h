@@ -50,8 +50,8 @@ class EpuckSpiBody final : public Body {
   std::string name() const override { return "epuck-spi"; }
   bool has_camera() const override { return camera_ != nullptr; }
 
-  bool faulted() const { return faulted_; }
-  const std::string& last_fault() const { return last_fault_; }
+  bool faulted() const { return fault_.faulted(); }
+  const std::string& last_fault() const { return fault_.last_fault(); }
   const EpuckReadings& readings() const { return readings_; }
 
  private:
@@ -66,10 +66,7 @@ class EpuckSpiBody final : public Body {
   std::unique_ptr<camera::Camera> camera_;
   StepCounterUnwrapper steps_;
   EpuckReadings readings_;
-  bool faulted_ = false;
-  int ticks_since_probe_ = 0;
-  int good_probes_ = 0;
-  std::string last_fault_;
+  FaultLatch fault_;
 };
 
 struct BodyContext;  // robot_agent/body/body_registry.h

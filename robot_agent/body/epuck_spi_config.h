@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "robot_agent/body/fault_latch.h"
 #include "robot_agent/body/spi_spidev.h"
 
 namespace YAML {
@@ -27,12 +28,6 @@ struct MotionCalibration {
   double turn_rate_deg_s = 100.0;          // ... turns at this rate (90 deg in 90 ticks of 10 ms)
   double axle_m = 0.053;                   // wheel separation the controller assumes (ControllerParams.axle_m)
   int max_command_steps_s = 800;           // both wheels scaled down together beyond this
-};
-
-// What the body does when an exchange fails (see README_hardware.md).
-struct FaultPolicy {
-  int retry_interval_ticks = 10;  // while faulted, probe the bus once every N Exchange() calls (10 = 100 ms)
-  int recover_after_ok = 3;       // consecutive good probes before the body reports frames again
 };
 
 struct EpuckSpiConfig {

@@ -5,11 +5,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "robot_agent/body/board_body_options.h"
 #include "robot_agent/body/body_registry.h"
 #include "robot_agent/body/i2c_fake_epuck2.h"
-#include "robot_agent/camera/async_camera.h"
-#include "robot_agent/camera/camera_config.h"
-#include "robot_agent/camera/frame_source.h"
 #include "robot_agent/camera/yaml_fields.h"
 
 namespace swarm::body {
@@ -59,7 +57,7 @@ PipuckConfig LoadPipuckConfig(const std::string& file) { return ParsePipuckConfi
 
 PipuckBody::PipuckBody(const PipuckConfig& config, std::unique_ptr<i2c::I2cDevice> device,
                        std::unique_ptr<camera::Camera> camera)
-    : config_(config), device_(std::move(device)), camera_(std::move(camera)) {
+    : config_(config), device_(std::move(device)), camera_(std::move(camera)), fault_("pipuck", config.fault) {
   Validate(config_);
   if (!device_) throw std::invalid_argument("PipuckBody: no I2C device");
 }
@@ -87,14 +85,10 @@ i2c::Sensors PipuckBody::Transact(int16_t left_steps_s, int16_t right_steps_s) {
 }
 
 void PipuckBody::EnterFault(const std::string& why) {
-  faulted_ = true;
   ++readings_.faults;
-  last_fault_ = why;
-  ticks_since_probe_ = 0;
-  good_probes_ = 0;
+  const std::string message = fault_.Enter(why);
   Stop();  // the e-puck2 keeps its last speeds: stop it if the bus lets us
-  throw std::runtime_error("pipuck: " + why + " (motors stop requested; probing every " +
-                           std::to_string(config_.fault.retry_interval_ticks) + " ticks)");
+  throw std::runtime_error(message);
 }
 
 controller::SensorFrame PipuckBody::Frame() {
@@ -108,25 +102,15 @@ controller::SensorFrame PipuckBody::Frame() {
 }
 
 controller::SensorFrame PipuckBody::Exchange(const controller::WheelCommand& command) {
-  if (faulted_) {
-    if (++ticks_since_probe_ < config_.fault.retry_interval_ticks) {
-      throw std::runtime_error("pipuck: faulted (" + last_fault_ + ")");
-    }
-    ticks_since_probe_ = 0;
+  if (fault_.faulted()) {
+    fault_.AwaitProbe();
     try {
       Transact(0, 0);
     } catch (const i2c::I2cError& e) {
       ++readings_.faults;
-      good_probes_ = 0;
-      last_fault_ = e.what();
-      throw std::runtime_error(std::string("pipuck: still faulted: ") + e.what());
+      fault_.ProbeFailed(e.what());
     }
-    if (++good_probes_ < config_.fault.recover_after_ok) {
-      throw std::runtime_error("pipuck: recovering (" + std::to_string(good_probes_) + "/" +
-                               std::to_string(config_.fault.recover_after_ok) + " good probes)");
-    }
-    faulted_ = false;
-    good_probes_ = 0;
+    fault_.ProbeSucceeded();
     readings_.command = StepCommand{};
     return Frame();
   }
@@ -154,30 +138,11 @@ void PipuckBody::Stop() noexcept {
 }
 
 std::unique_ptr<Body> MakePipuckBody(const BodyContext& context) {
-  for (const auto& [key, value] : context.options) {
-    const bool known = (key == "i2c" && value == "fake") || key == "i2c_device" ||
-                       (key == "camera" && (value == "off" || value == "fake"));
-    if (!known) {
-      throw std::invalid_argument("--body-opt " + key + "=" + value +
-                                  ": not a pipuck option (i2c=fake, i2c_device=PATH, camera=off|fake)");
-    }
-  }
+  CheckBoardBodyOptions(context, "i2c", "a pipuck");
   PipuckConfig config;
-  camera::CameraConfig camera_config;
-  if (!context.config_file.empty()) {
-    config = LoadPipuckConfig(context.config_file);
-    camera_config = camera::LoadCameraConfig(context.config_file);
-  }
+  if (!context.config_file.empty()) config = LoadPipuckConfig(context.config_file);
   if (auto it = context.options.find("i2c_device"); it != context.options.end()) config.i2c.path = it->second;
-  if (auto it = context.options.find("camera"); it != context.options.end()) {
-    if (it->second == "off") config.camera_enabled = false;
-    if (it->second == "fake") camera_config.capture.device = "fake";
-  }
-  std::unique_ptr<camera::Camera> cam;
-  if (config.camera_enabled && camera_config.enabled) {
-    cam = std::make_unique<camera::AsyncCamera>(camera::MakeFrameSource(camera_config.capture), camera_config.classifier,
-                                                camera_config.capture.flush_frames);
-  }
+  std::unique_ptr<camera::Camera> cam = MakeBoardCamera(context, config.camera_enabled, OpenCvThreads::kDefault);
   std::unique_ptr<i2c::I2cDevice> device;
   if (context.options.count("i2c")) {
     device = std::make_unique<i2c::FakeEpuck2>();

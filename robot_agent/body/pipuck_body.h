@@ -73,8 +73,8 @@ class PipuckBody final : public Body {
   std::string name() const override { return "pipuck"; }
   bool has_camera() const override { return camera_ != nullptr; }
 
-  bool faulted() const { return faulted_; }
-  const std::string& last_fault() const { return last_fault_; }
+  bool faulted() const { return fault_.faulted(); }
+  const std::string& last_fault() const { return fault_.last_fault(); }
   const PipuckReadings& readings() const { return readings_; }
 
  private:
@@ -89,10 +89,7 @@ class PipuckBody final : public Body {
   PipuckReadings readings_;
   int ticks_since_transfer_ = 0;
   bool have_reading_ = false;
-  bool faulted_ = false;
-  int ticks_since_probe_ = 0;
-  int good_probes_ = 0;
-  std::string last_fault_;
+  FaultLatch fault_;
 };
 
 struct BodyContext;
