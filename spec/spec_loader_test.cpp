@@ -113,120 +113,55 @@ TEST(SpecLoader, UnknownKeyNamesFileLineAndKey) {
   EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
 }
 
-TEST(SpecLoader, UnknownUnitSuffixListsTheAcceptedOnes) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 13, "  impact_range_ft: 1"));
-  EXPECT_EQ(e.line(), 13);
-  EXPECT_EQ(e.key(), "controller.impact_range_ft");
-  EXPECT_NE(e.message().find("_mm"), std::string::npos) << e.what();
+// Errors from one change to kBase: the line, the key and a part of the
+// message each names.
+struct BaseSpecError {
+  const char* name;
+  int line;                 // the line of kBase replaced; 0: `text` is appended
+  const char* text;
+  const char* key;          // SpecError::key()
+  int error_line;           // SpecError::line()
+  const char* message_part;  // in SpecError::message(); "" for any
+};
+
+const BaseSpecError kBaseSpecErrors[] = {
+    {"UnknownUnitSuffixListsTheAcceptedOnes", 13, "  impact_range_ft: 1", "controller.impact_range_ft", 13, "_mm"},
+    {"UnitlessKeyIsUnknown", 13, "  impact_range: 150", "controller.impact_range", 13, ""},
+    {"UnknownTopLevelKey", 0, "durration_s: 5\n", "durration_s", 16, ""},
+    {"WrongTypeNamesTheKey", 4, "  width_m: wide", "arena.width_m", 4, "expected a number"},
+    {"QuotedNumberIsAString", 14, "  memory_time_s: \"120\"", "controller.memory_time_s", 14, ""},
+    {"ListWhereMapExpected", 15, "stop: [1, 2]", "stop", 15, ""},
+    {"OutOfRangeValueShowsTheRangeInTheKeysUnit", 13, "  impact_range_mm: 9000", "controller.impact_range_mm", 13,
+     "[0, 5000]"},
+    {"RhoMustBeBelowOne", 14, "  rho: 1.5", "controller.rho", 14, ""},
+    {"BadEnumListsChoices", 14, "  repel: bounce", "controller.repel", 14, "turn_back | heading"},
+    // at the line where the slot's mapping starts
+    {"MissingRequiredKeyNamesItsMap", 8, "", "robots[0].mode", 7, "missing required key"},
+    {"MissingTopLevelSection", 15, "", "stop", 1, ""},
+    {"StopNeedsDurationOrCoverage", 15, "stop: {}", "stop.duration_s", 15, ""},
+    {"TwoSpellingsOfOneQuantity", 13, "  impact_range_mm: 150\n  impact_range_m: 0.15", "controller.impact_range_m", 14,
+     ""},
+    {"DuplicateKey", 14, "  impact_range_mm: 100", "controller.impact_range_mm", 14, "twice"},
+    {"DuplicateRobotId", 9, "  - id: r1", "robots[1].id", 9, ""},
+    {"BadRobotMode", 10, "    mode: virtual", "robots[1].mode", 10, ""},
+    {"StartOutsideTheArena", 11, "    start: {x_m: 2.5, y_m: 0.5}", "robots[1].start", 11, "outside"},
+    {"StepMinAboveStepMax", 14, "  step_min_mm: 600\n  step_max_mm: 500", "controller.step_min_mm", 14, ""},
+    {"OverlappingStartsAreRefused", 8, "    mode: sim\n    start: {x_m: 0.52, y_m: 0.5}", "robots[1].start", 12,
+     "overlaps"},
+};
+
+class SpecLoaderError : public ::testing::TestWithParam<BaseSpecError> {};
+
+TEST_P(SpecLoaderError, NamesTheLineAndTheKey) {
+  const BaseSpecError& c = GetParam();
+  const SpecError e = ErrorOf(c.line == 0 ? std::string(kBase) + c.text : ReplaceLine(kBase, c.line, c.text));
+  EXPECT_EQ(e.line(), c.error_line);
+  EXPECT_EQ(e.key(), c.key);
+  EXPECT_NE(e.message().find(c.message_part), std::string::npos) << e.what();
 }
 
-TEST(SpecLoader, UnitlessKeyIsUnknown) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 13, "  impact_range: 150"));
-  EXPECT_EQ(e.line(), 13);
-  EXPECT_EQ(e.key(), "controller.impact_range");
-}
-
-TEST(SpecLoader, UnknownTopLevelKey) {
-  const SpecError e = ErrorOf(std::string(kBase) + "durration_s: 5\n");
-  EXPECT_EQ(e.line(), 16);
-  EXPECT_EQ(e.key(), "durration_s");
-}
-
-TEST(SpecLoader, WrongTypeNamesTheKey) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 4, "  width_m: wide"));
-  EXPECT_EQ(e.line(), 4);
-  EXPECT_EQ(e.key(), "arena.width_m");
-  EXPECT_NE(e.message().find("expected a number"), std::string::npos) << e.what();
-}
-
-TEST(SpecLoader, QuotedNumberIsAString) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 14, "  memory_time_s: \"120\""));
-  EXPECT_EQ(e.line(), 14);
-  EXPECT_EQ(e.key(), "controller.memory_time_s");
-}
-
-TEST(SpecLoader, ListWhereMapExpected) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 15, "stop: [1, 2]"));
-  EXPECT_EQ(e.line(), 15);
-  EXPECT_EQ(e.key(), "stop");
-}
-
-TEST(SpecLoader, OutOfRangeValueShowsTheRangeInTheKeysUnit) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 13, "  impact_range_mm: 9000"));
-  EXPECT_EQ(e.line(), 13);
-  EXPECT_EQ(e.key(), "controller.impact_range_mm");
-  EXPECT_NE(e.message().find("[0, 5000]"), std::string::npos) << e.what();
-}
-
-TEST(SpecLoader, RhoMustBeBelowOne) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 14, "  rho: 1.5"));
-  EXPECT_EQ(e.line(), 14);
-  EXPECT_EQ(e.key(), "controller.rho");
-}
-
-TEST(SpecLoader, BadEnumListsChoices) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 14, "  repel: bounce"));
-  EXPECT_EQ(e.line(), 14);
-  EXPECT_EQ(e.key(), "controller.repel");
-  EXPECT_NE(e.message().find("turn_back | heading"), std::string::npos) << e.what();
-}
-
-TEST(SpecLoader, MissingRequiredKeyNamesItsMap) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 8, ""));
-  EXPECT_EQ(e.key(), "robots[0].mode");
-  EXPECT_EQ(e.line(), 7);  // the slot's mapping starts there
-  EXPECT_NE(e.message().find("missing required key"), std::string::npos);
-}
-
-TEST(SpecLoader, MissingTopLevelSection) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 15, ""));
-  EXPECT_EQ(e.key(), "stop");
-  EXPECT_EQ(e.line(), 1);
-}
-
-TEST(SpecLoader, StopNeedsDurationOrCoverage) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 15, "stop: {}"));
-  EXPECT_EQ(e.line(), 15);
-  EXPECT_EQ(e.key(), "stop.duration_s");
-}
-
-TEST(SpecLoader, TwoSpellingsOfOneQuantity) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 13, "  impact_range_mm: 150\n  impact_range_m: 0.15"));
-  EXPECT_EQ(e.key(), "controller.impact_range_m");
-  EXPECT_EQ(e.line(), 14);
-}
-
-TEST(SpecLoader, DuplicateKey) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 14, "  impact_range_mm: 100"));
-  EXPECT_EQ(e.key(), "controller.impact_range_mm");
-  EXPECT_EQ(e.line(), 14);
-  EXPECT_NE(e.message().find("twice"), std::string::npos);
-}
-
-TEST(SpecLoader, DuplicateRobotId) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 9, "  - id: r1"));
-  EXPECT_EQ(e.key(), "robots[1].id");
-  EXPECT_EQ(e.line(), 9);
-}
-
-TEST(SpecLoader, BadRobotMode) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 10, "    mode: virtual"));
-  EXPECT_EQ(e.key(), "robots[1].mode");
-  EXPECT_EQ(e.line(), 10);
-}
-
-TEST(SpecLoader, StartOutsideTheArena) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 11, "    start: {x_m: 2.5, y_m: 0.5}"));
-  EXPECT_EQ(e.key(), "robots[1].start");
-  EXPECT_EQ(e.line(), 11);
-  EXPECT_NE(e.message().find("outside"), std::string::npos) << e.what();
-}
-
-TEST(SpecLoader, StepMinAboveStepMax) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 14, "  step_min_mm: 600\n  step_max_mm: 500"));
-  EXPECT_EQ(e.key(), "controller.step_min_mm");
-  EXPECT_EQ(e.line(), 14);
-}
+INSTANTIATE_TEST_SUITE_P(SpecLoader, SpecLoaderError, ::testing::ValuesIn(kBaseSpecErrors),
+                         [](const ::testing::TestParamInfo<BaseSpecError>& info) { return info.param.name; });
 
 TEST(SpecLoader, YamlSyntaxErrorHasALine) {
   const SpecError e = ErrorOf(ReplaceLine(kBase, 5, "  height_m: [1.0"));
@@ -319,13 +254,6 @@ TEST(SpecLoader, UnplacedRobotsArePlacedDeterministicallyAndApart) {
   EXPECT_GE(d, 0.07);
   const TrialSpec c = ParseTrialSpec(std::string(kBase) + "sim: {seed: 99}\n");
   EXPECT_NE(a.robots[0].start_pose, c.robots[0].start_pose);
-}
-
-TEST(SpecLoader, OverlappingStartsAreRefused) {
-  const SpecError e = ErrorOf(ReplaceLine(kBase, 8, "    mode: sim\n    start: {x_m: 0.52, y_m: 0.5}"));
-  EXPECT_EQ(e.key(), "robots[1].start");
-  EXPECT_EQ(e.line(), 12);
-  EXPECT_NE(e.message().find("overlaps"), std::string::npos) << e.what();
 }
 
 TEST(SpecLoader, PolygonArenaWithObstacle) {
