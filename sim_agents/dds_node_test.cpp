@@ -279,21 +279,25 @@ TEST(DdsNode, MixedTrialRealRobotGetsVirtualIr) {
 }
 
 #ifdef SIM_AGENTS_EXE
+// `text` written to the test's temporary folder as `name`; returns the path.
+std::string WriteTestFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
 // The executable: a trial spec file, START / STOP from a ground station,
 // SIGTERM ends it cleanly.
 TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
-  const std::string path = ::testing::TempDir() + "sim_agents_exe_test.yaml";
-  {
-    std::ofstream f(path);
-    f << "trial: exe_test\n"
-         "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
-         "robots:\n"
-         "  - {id: s1, mode: sim, start: {x_m: 0.3, y_m: 0.3, yaw_deg: 0}}\n"
-         "  - {id: s2, mode: sim, start: {x_m: 1.0, y_m: 0.6, yaw_deg: 90}}\n"
-         "mocap: {source: sim, rate_hz: 50}\n"
-         "stop: {duration_s: 60}\n"
-         "sim: {speed: 20, seed: 3}\n";
-  }
+  const std::string path = WriteTestFile("sim_agents_exe_test.yaml",
+                                           "trial: exe_test\n"
+                                           "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
+                                           "robots:\n"
+                                           "  - {id: s1, mode: sim, start: {x_m: 0.3, y_m: 0.3, yaw_deg: 0}}\n"
+                                           "  - {id: s2, mode: sim, start: {x_m: 1.0, y_m: 0.6, yaw_deg: 90}}\n"
+                                           "mocap: {source: sim, rate_hz: 50}\n"
+                                           "stop: {duration_s: 60}\n"
+                                           "sim: {speed: 20, seed: 3}\n");
   auto gs = Join(63);
   Observer obs(*gs);
   const pid_t pid = fork();
@@ -339,17 +343,14 @@ TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
 // events writer's history full of samples the reader has not acknowledged
 // yet): the process ends within 5 s.
 TEST(DdsNode, ExecutableEndsWithin5sOfSigtermMidTrial) {
-  const std::string path = ::testing::TempDir() + "sim_agents_sigterm_test.yaml";
-  {
-    std::ofstream f(path);
-    f << "trial: sigterm_test\n"
-         "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
-         "robots:\n"
-         "  - {id: t1, mode: sim}\n  - {id: t2, mode: sim}\n  - {id: t3, mode: sim}\n"
-         "mocap: {source: sim, rate_hz: 100}\n"
-         "stop: {duration_s: 100000}\n"
-         "sim: {speed: 20, seed: 4}\n";
-  }
+  const std::string path = WriteTestFile("sim_agents_sigterm_test.yaml",
+                                           "trial: sigterm_test\n"
+                                           "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
+                                           "robots:\n"
+                                           "  - {id: t1, mode: sim}\n  - {id: t2, mode: sim}\n  - {id: t3, mode: sim}\n"
+                                           "mocap: {source: sim, rate_hz: 100}\n"
+                                           "stop: {duration_s: 100000}\n"
+                                           "sim: {speed: 20, seed: 4}\n");
   auto gs = Join(66);
   Observer obs(*gs);
   const std::string out = ::testing::TempDir() + "sim_agents_sigterm_test.out";
@@ -369,11 +370,8 @@ TEST(DdsNode, ExecutableEndsWithin5sOfSigtermMidTrial) {
 }
 
 TEST(DdsNode, ExecutableRejectsABadSpecNamingTheKey) {
-  const std::string path = ::testing::TempDir() + "sim_agents_bad.yaml";
-  {
-    std::ofstream f(path);
-    f << "trial: bad\narena: {shape: rectangle, width_m: -1, height_m: 1.0}\nrobots: [{id: a, mode: sim}]\n";
-  }
+  const std::string path = WriteTestFile(
+      "sim_agents_bad.yaml", "trial: bad\narena: {shape: rectangle, width_m: -1, height_m: 1.0}\nrobots: [{id: a, mode: sim}]\n");
   const std::string cmd = std::string(SIM_AGENTS_EXE) + " --spec " + path + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
