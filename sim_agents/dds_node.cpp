@@ -29,9 +29,9 @@ RemoteMode ParseRemoteMode(std::string_view text, std::string_view what) {
 }
 
 void Validate(const SimNodeOptions& options) {
-  if (options.remote_mode == RemoteMode::kRealtime && options.speed != 1.0) {
-    throw std::invalid_argument("remote bodies in real time need the world at speed 1 (is " +
-                                (options.speed > 0 ? std::to_string(options.speed) : std::string("max")) + ")");
+  if (options.remote_mode == RemoteMode::kRealtime && options.time_factor != 1.0) {
+    throw std::invalid_argument("remote bodies in real time need the world at time factor 1 (is " +
+                                (options.time_factor > 0 ? std::to_string(options.time_factor) : std::string("max")) + ")");
   }
 }
 
@@ -219,9 +219,9 @@ void SimNode::JoinNow() {
   joined_ = true;
   Handover h = options_.handover;
   // The robots' clock went on while this process started.
-  if (h.t0_unix_ns > 0 && options_.speed > 0.0) {
+  if (h.t0_unix_ns > 0 && options_.time_factor > 0.0) {
     const int64_t since_ns = std::max<int64_t>(0, common::RealtimeNowNs() - h.t0_unix_ns);
-    h.t0_ns += static_cast<int64_t>(static_cast<double>(since_ns) * options_.speed);
+    h.t0_ns += static_cast<int64_t>(static_cast<double>(since_ns) * options_.time_factor);
   }
   sim_.Join(h);
   spdlog::info("joining trial {}: {} robots taken over at t = {:.2f} s", h.trial_id, h.robots.size(),
@@ -248,8 +248,8 @@ void SimNode::Run(const std::function<bool()>& stop) {
         first_exchange_ = true;
         t0_ns = common::MonotonicNowNs();
         tick0 = sim_.tick();
-        spdlog::info("trial {} started: {} robots, speed {}", sim_.trial_id(), sim_.world().size(),
-                     options_.speed > 0 ? std::to_string(options_.speed) : std::string("max"));
+        spdlog::info("trial {} started: {} robots, time factor {}", sim_.trial_id(), sim_.world().size(),
+                     options_.time_factor > 0 ? std::to_string(options_.time_factor) : std::string("max"));
       } else if (was_running && !sim_.running()) {
         spdlog::info("trial {} ended at t = {:.2f} s", was_trial, static_cast<double>(sim_.tick()) * kTickS);
       }
@@ -259,8 +259,8 @@ void SimNode::Run(const std::function<bool()>& stop) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
     }
-    if (options_.speed > 0.0) {
-      const double ahead_ns = static_cast<double>(sim_.tick() - tick0) * static_cast<double>(kTickNs) / options_.speed;
+    if (options_.time_factor > 0.0) {
+      const double ahead_ns = static_cast<double>(sim_.tick() - tick0) * static_cast<double>(kTickNs) / options_.time_factor;
       const int64_t deadline = t0_ns + static_cast<int64_t>(ahead_ns);
       const int64_t now = common::MonotonicNowNs();
       if (deadline > now) std::this_thread::sleep_for(std::chrono::nanoseconds(deadline - now));

@@ -9,12 +9,12 @@
 // and to sim/body_command (remote bodies' answers; their frames go out on
 // sim/body_sensors).
 //
-// Clock: 10 ms ticks, paced at `speed` x real time (speed <= 0: as fast as
-// possible). The trial's sim time is tick x 10 ms whatever the speed.
+// Clock: 10 ms ticks, paced at `time_factor` x real time (<= 0: as fast as
+// possible). The trial's sim time is tick x 10 ms whatever the time factor.
 //
 // Remote bodies (RemoteMode): in lock step the world waits each tick for
 // every remote body's command for that tick (one round trip per 10 ms tick:
-// the same host or a fast LAN). In real time the world runs at speed 1 and
+// the same host or a fast LAN). In real time the world runs at time factor 1 and
 // moves each remote body by the newest command it has (the world does not
 // wait; a command is used until a newer one arrives, its camera request
 // once); a body silent for `remote_hold_ms` stands still. Both ends read
@@ -46,7 +46,7 @@ enum class RemoteMode { kLockStep, kRealtime };
 RemoteMode ParseRemoteMode(std::string_view text, std::string_view what);
 
 struct SimNodeOptions {
-  double speed = 1.0;                      // x real time; <= 0: as fast as possible
+  double time_factor = 1.0;                // trial time per real time; <= 0: as fast as possible
   RemoteMode remote_mode = RemoteMode::kLockStep;
   int64_t remote_first_timeout_ms = 5000;  // lock step: wait for a remote body's first command of a trial
   int64_t remote_timeout_ms = 1000;        // lock step: then per tick; a late body gets a zero command
@@ -57,7 +57,7 @@ struct SimNodeOptions {
   Handover handover;
 };
 
-// Throws std::invalid_argument for RemoteMode::kRealtime at a speed other
+// Throws std::invalid_argument for RemoteMode::kRealtime at a time factor other
 // than 1 (the bodies' agents keep their own 100 Hz clocks).
 void Validate(const SimNodeOptions& options);
 
@@ -68,7 +68,7 @@ void Validate(const SimNodeOptions& options);
 class SimNode final : public Sink, public RemoteBodies {
  public:
   // Throws std::invalid_argument for a bad spec (naming the field), or for
-  // RemoteMode::kRealtime at a speed other than 1.
+  // RemoteMode::kRealtime at a time factor other than 1.
   SimNode(dds::Participant& participant, const SimSpec& spec, const SimNodeOptions& options);
   ~SimNode() override;
 

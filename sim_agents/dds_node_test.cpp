@@ -124,7 +124,7 @@ void ExpectDdsModeEqualsBatchMode(int domain, dds::Vendor sim_vendor, bool write
   auto simp = Join(domain, sim_vendor, write_batching);
   Observer obs(*gs);
   SimNodeOptions options;
-  options.speed = 4.0;  // paced, so little best-effort mocap is dropped on a loaded machine
+  options.time_factor = 4.0;  // paced, so little best-effort mocap is dropped on a loaded machine
   SimNode node(*simp, spec, options);
   std::atomic<bool> stop{false};
   std::thread runner([&] { node.Run([&] { return stop.load(); }); });
@@ -190,7 +190,7 @@ TEST(DdsNode, StopThenStartReplaysTheTrial) {
   auto simp = Join(61, dds::Vendor::kCycloneDds);  // and across vendors
   Observer obs(*gs);
   SimNodeOptions options;
-  options.speed = 0.0;  // as fast as possible
+  options.time_factor = 0.0;  // as fast as possible
   SimNode node(*simp, spec, options);
   std::atomic<bool> stop{false};
   std::thread runner([&] { node.Run([&] { return stop.load(); }); });
@@ -238,7 +238,7 @@ TEST(DdsNode, MixedTrialRealRobotGetsVirtualIr) {
   Observer obs(*gs);
   dds::Writer<wire::MocapPose> vicon(*gs);
   SimNodeOptions options;
-  options.speed = 1.0;
+  options.time_factor = 1.0;
   SimNode node(*simp, spec, options);
   std::atomic<bool> stop{false};
   std::thread runner([&] { node.Run([&] { return stop.load(); }); });
@@ -297,12 +297,12 @@ TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
                                            "  - {id: s2, mode: sim, start: {x_m: 1.0, y_m: 0.6, yaw_deg: 90}}\n"
                                            "mocap: {source: sim, rate_hz: 50}\n"
                                            "stop: {duration_s: 60}\n"
-                                           "sim: {speed: 20, seed: 3}\n");
+                                           "sim: {time_factor: 20, seed: 3}\n");
   auto gs = Join(63);
   Observer obs(*gs);
   const pid_t pid = fork();
   if (pid == 0) {
-    execl(SIM_AGENTS_EXE, SIM_AGENTS_EXE, "--spec", path.c_str(), "--domain", "63", "--speed", "max",
+    execl(SIM_AGENTS_EXE, SIM_AGENTS_EXE, "--spec", path.c_str(), "--domain", "63", "--time-factor", "max",
           "--log-level", "warn", static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -311,7 +311,7 @@ TEST(DdsNode, ExecutableServesATrialFromASpecFile) {
   wire::TrialCommand start{.trial_id = "exe_test", .action = wire::TrialAction::kStart, .seq = 1,
       .robot_ids = {"s1", "s2"}, .seed = 3};
   obs.trial.Write(start);
-  // Mocap is best effort: at --speed max a loaded machine drops some frames,
+  // Mocap is best effort: at --time-factor max a loaded machine drops some frames,
   // so the test asks for ten of s1's, not particular ones.
   auto s1_mocap_frames = [&] {
     size_t n = 0;
@@ -350,12 +350,12 @@ TEST(DdsNode, ExecutableEndsWithin5sOfSigtermMidTrial) {
                                            "  - {id: t1, mode: sim}\n  - {id: t2, mode: sim}\n  - {id: t3, mode: sim}\n"
                                            "mocap: {source: sim, rate_hz: 100}\n"
                                            "stop: {duration_s: 100000}\n"
-                                           "sim: {speed: 20, seed: 4}\n");
+                                           "sim: {time_factor: 20, seed: 4}\n");
   auto gs = Join(66);
   Observer obs(*gs);
   const std::string out = ::testing::TempDir() + "sim_agents_sigterm_test.out";
   const pid_t pid = common::SpawnChild(
-      {SIM_AGENTS_EXE, "--spec", path, "--domain", "66", "--speed", "max", "--log-level", "info"}, out);
+      {SIM_AGENTS_EXE, "--spec", path, "--domain", "66", "--time-factor", "max", "--log-level", "info"}, out);
   ASSERT_TRUE(obs.WaitFor([&] { return obs.AllInState({"t1", "t2", "t3"}, wire::AgentState::kIdle); }))
       << common::ReadWholeFile(out);
   wire::TrialCommand start{.trial_id = "sigterm_test", .action = wire::TrialAction::kStart, .seq = 1,

@@ -76,7 +76,7 @@ void ExpectRemoteBodyMoves(int domain, bool realtime) {
   std::vector<std::string> agent_args = {ROBOT_AGENT_EXE, "--id", "remote1", "--body", "sim",
                                          "--domain", std::to_string(domain), "--log-level", "warn"};
   if (realtime) {
-    world_args.insert(world_args.end(), {"--remote-mode", "realtime", "--speed", "1"});
+    world_args.insert(world_args.end(), {"--remote-mode", "realtime", "--time-factor", "1"});
     agent_args.insert(agent_args.end(), {"--body-opt", "mode=realtime"});
   }
   const pid_t world = common::SpawnChild(world_args);

@@ -290,9 +290,9 @@ void ParseSim(YamlMap m, SimSettings* sim) {
     const YAML::Node v = m.node()[time_factor];
     if (v.IsScalar() && v.Scalar() == "max") {
       m.Take(time_factor);
-      sim->speed = 0.0;  // as fast as possible
+      sim->time_factor = 0.0;  // as fast as possible
     } else {
-      sim->speed = *m.Number(time_factor, 0.01, 10000.0);
+      sim->time_factor = *m.Number(time_factor, 0.01, 10000.0);
     }
   }
   if (auto v = m.Integer("seed", 0, INT64_MAX)) sim->seed = static_cast<uint64_t>(*v);
@@ -305,9 +305,9 @@ void ParseSim(YamlMap m, SimSettings* sim) {
   if (auto v = m.Integer("robot_errors_seed", 0, INT64_MAX)) sim->robot_errors_seed = static_cast<uint64_t>(*v);
   if (auto v = m.Choice("remote_bodies", {"lockstep", "realtime"})) {
     sim->remote_bodies = *v;
-    if (*v == "realtime" && sim->speed != 1.0) {
+    if (*v == "realtime" && sim->time_factor != 1.0) {
       m.Fail("remote_bodies", "realtime runs the world in real time: needs sim.time_factor 1 (is " +
-                                  (sim->speed > 0 ? std::to_string(sim->speed) : std::string("max")) + ")");
+                                  (sim->time_factor > 0 ? std::to_string(sim->time_factor) : std::string("max")) + ")");
     }
   }
   m.RejectUnknown();

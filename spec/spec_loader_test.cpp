@@ -183,7 +183,7 @@ TEST(SpecLoader, SimTimeFactorMaxAndDds) {
   const TrialSpec spec = ParseTrialSpec(std::string(kBase) +
                                         "sim: {time_factor: max, seed: 7, errors: none, lux: 147}\n"
                                         "dds: {vendor: cyclonedds, domain: 42}\n");
-  EXPECT_EQ(spec.sim.speed, 0.0);
+  EXPECT_EQ(spec.sim.time_factor, 0.0);
   EXPECT_EQ(spec.sim.seed, 7u);
   EXPECT_EQ(spec.sim.error_model, "none");
   EXPECT_EQ(spec.sim.lux, 147.0);
@@ -317,18 +317,18 @@ std::string LoggedBy(F f) {
 }
 
 TEST(SpecLoader, SimSpeedIsTheOldNameOfTimeFactorAndWarnsOncePerFile) {
-  EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {time_factor: 20}\n").sim.speed, 20.0);
+  EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {time_factor: 20}\n").sim.time_factor, 20.0);
   std::string logged = LoggedBy([] {
-    EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {time_factor: 7}\n", "new_key.yaml").sim.speed, 7.0);
+    EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {time_factor: 7}\n", "new_key.yaml").sim.time_factor, 7.0);
   });
   EXPECT_EQ(logged, "");
   const std::string old_key = std::string(kBase) + "sim:\n  seed: 3\n  speed: 20\n";
-  logged = LoggedBy([&] { EXPECT_EQ(ParseTrialSpec(old_key, "old_key.yaml").sim.speed, 20.0); });
+  logged = LoggedBy([&] { EXPECT_EQ(ParseTrialSpec(old_key, "old_key.yaml").sim.time_factor, 20.0); });
   EXPECT_NE(logged.find("old_key.yaml:18: sim.speed is deprecated, call it sim.time_factor"), std::string::npos)
       << logged;
-  logged = LoggedBy([&] { EXPECT_EQ(ParseTrialSpec(old_key, "old_key.yaml").sim.speed, 20.0); });
+  logged = LoggedBy([&] { EXPECT_EQ(ParseTrialSpec(old_key, "old_key.yaml").sim.time_factor, 20.0); });
   EXPECT_EQ(logged, "");  // once per file
-  EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {speed: max}\n", "old_max.yaml").sim.speed, 0.0);
+  EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "sim: {speed: max}\n", "old_max.yaml").sim.time_factor, 0.0);
   const SpecError both = ErrorOf(std::string(kBase) + "sim: {speed: 2, time_factor: 2}\n");
   EXPECT_EQ(both.key(), "sim.speed");
   EXPECT_NE(both.message().find("old name of sim.time_factor"), std::string::npos) << both.message();
@@ -343,7 +343,7 @@ TEST(SpecLoader, DemoSpecLoads) {
   EXPECT_DOUBLE_EQ(spec.arena.height_m, 1.0);
   EXPECT_DOUBLE_EQ(spec.stop.coverage, 0.95);
   EXPECT_DOUBLE_EQ(spec.stop.duration_s, 900.0);
-  EXPECT_DOUBLE_EQ(spec.sim.speed, 20.0);
+  EXPECT_DOUBLE_EQ(spec.sim.time_factor, 20.0);
   EXPECT_EQ(spec.controller, wire::ControllerParams{});  // thesis defaults
 }
 

@@ -10,7 +10,7 @@ TrialInfo TrialInfoFromSpec(const TrialSpec& spec, const std::string& trial_id) 
                    .seed = spec.sim.seed,
                    .dds_vendor = spec.dds.vendor,
                    .domain_id = spec.dds.domain,
-                   .sim_speed = spec.sim.speed >= 0 ? std::optional<double>(spec.sim.speed) : std::nullopt,
+                   .sim_speed = spec.sim.time_factor >= 0 ? std::optional<double>(spec.sim.time_factor) : std::nullopt,
                    .duration_s = spec.stop.duration_s,
                    .stop_coverage = spec.stop.coverage,
                    .arena = spec.arena};

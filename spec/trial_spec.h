@@ -93,7 +93,7 @@ struct StopCondition {
 // Simulated-world settings; the simulator's own SimSpec is built from these
 // by BuildSimSpec (sim_spec_builder.h).
 struct SimSettings {
-  double speed = 1.0;            // sim.time_factor: trial time per real time; 0 = as fast as possible
+  double time_factor = 1.0;      // sim.time_factor: trial time per real time; 0 = as fast as possible
   uint64_t seed = 1;             // world and trial seed
   std::string error_model = "default";  // "none" | "default" (thesis-like errors)
   double lux = 310.0;            // arena illuminance (camera misclassification; thesis IR gain), thesis 310 / 147

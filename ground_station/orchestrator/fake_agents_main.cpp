@@ -325,7 +325,7 @@ int main(int argc, char** argv) {
   common::InstallStopSignals();
 
   const spec::TrialSpec spec = spec::LoadTrialSpec(spec_path);
-  options.speed = spec.sim.speed > 0 ? spec.sim.speed : 100.0;
+  options.speed = spec.sim.time_factor > 0 ? spec.sim.time_factor : 100.0;
   if (!speed_arg.empty()) options.speed = speed_arg == "max" ? 100.0 : std::stod(speed_arg);
   options.kind = kind == "sim" ? wire::AgentKind::kSim : wire::AgentKind::kReal;
   options.vendor = dds.dds;

@@ -237,10 +237,10 @@ class TrialRun {
   bool StartSim() {
     if (plan_.sim_ids.empty()) return true;
     // With real robots in the trial the world must run in real time.
-    if (!plan_.agent_ids.empty() && spec_.sim.speed != 1.0) {
+    if (!plan_.agent_ids.empty() && spec_.sim.time_factor != 1.0) {
       spdlog::warn("mixed trial (agents {}): the sim runs at speed 1, not the spec's {}",
                    common::JoinWithCommas(plan_.agent_ids),
-                   spec_.sim.speed > 0 ? spec::JsonNumber(spec_.sim.speed) : std::string("max"));
+                   spec_.sim.time_factor > 0 ? spec::JsonNumber(spec_.sim.time_factor) : std::string("max"));
     }
     std::string sim_identity;
     try {
@@ -354,7 +354,7 @@ class TrialRun {
   // Every 100 ms until a stop reason: liveliness, the trial clock, live coverage.
   void Watch() {
     // A wall-clock guard in case no robot clock advances (all agents silent).
-    const double speed = all_sim_ && spec_.sim.speed > 0 ? spec_.sim.speed : 1.0;
+    const double speed = all_sim_ && spec_.sim.time_factor > 0 ? spec_.sim.time_factor : 1.0;
     const double guard_s = spec_.stop.duration_s > 0 ? spec_.stop.duration_s / speed * 1.5 + 30.0 : 0.0;
     std::string reason;
     auto last_coverage_row = Clock::now();
@@ -526,7 +526,7 @@ class TrialRun {
     HandoverPlan plan;
     try {
       log::LogReader reader(result_.log_path);
-      const double speed = all_sim_ ? spec_.sim.speed : 1.0;
+      const double speed = all_sim_ ? spec_.sim.time_factor : 1.0;
       plan = PlanHandover(reader, result_.trial_id, requests, spec_.controller, spec_.sim.seed, handovers_,
                           common::RealtimeNowNs(), speed);
     } catch (const std::exception& e) {

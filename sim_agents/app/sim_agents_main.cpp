@@ -1,7 +1,7 @@
 // sim_agents: simulated e-puck robots for a trial, over DDS.
 //
 //   sim_agents --spec TRIAL.yaml [--robots id1,id2] [--remote id3]
-//              [--speed 20|max|1] [--dds fastdds|cyclonedds] [--domain N]
+//              [--time-factor 20|max|1] [--dds fastdds|cyclonedds] [--domain N]
 //              [--dds-config FILE] [--log-level LEVEL] [--host NAME]
 //              [--join HANDOVER.yaml] [--no-virtual-ir]
 //
@@ -52,7 +52,7 @@ std::vector<std::string> SplitIds(const std::string& s) {
 }
 
 // "max" -> 0 (as fast as possible), else a positive factor.
-double ParseSpeed(const std::string& s) {
+double ParseTimeFactor(const std::string& s) {
   if (s == "max") return 0.0;
   size_t used = 0;
   double v = 0.0;
@@ -61,7 +61,7 @@ double ParseSpeed(const std::string& s) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || !(v > 0.0)) throw std::invalid_argument("--speed " + s + ": must be 'max' or a number > 0");
+  if (used != s.size() || !(v > 0.0)) throw std::invalid_argument("--time-factor " + s + ": must be 'max' or a number > 0");
   return v;
 }
 
@@ -161,11 +161,13 @@ int main(int argc, char** argv) {
   CLI::App app{"sim_agents: simulated e-puck robots (and remote sim bodies) for a trial, over DDS"};
   swarm::common::DdsCliOptions dds;
   swarm::common::AddDdsCliOptions(app, dds);
-  std::string spec_path, robots_arg, remote_arg, speed_arg, host = HostName();
+  std::string spec_path, robots_arg, remote_arg, time_factor_arg, host = HostName();
   app.add_option("--spec", spec_path, "trial spec YAML (the ground station's format)")->required();
   app.add_option("--robots", robots_arg, "comma-separated slot ids simulated here (default: the spec's sim slots)");
   app.add_option("--remote", remote_arg, "comma-separated slot ids whose controller is a robot_agent --body sim");
-  app.add_option("--speed", speed_arg, "time factor (trial time per real time), or 'max' (default: the spec's sim.time_factor)");
+  // --speed: the option's old name, still accepted.
+  app.add_option("--time-factor,--speed", time_factor_arg,
+                 "trial time per real time, or 'max' (default: the spec's sim.time_factor)");
   std::string remote_mode_arg;
   app.add_option("--remote-mode", remote_mode_arg,
                  "lockstep|realtime: how the world waits for --remote bodies (default: the spec's sim.remote_bodies)");
@@ -208,7 +210,7 @@ int main(int argc, char** argv) {
       for (auto& r : sim_spec.robots) r.wants_virtual_ir = false;
     }
     swarm::sim::Validate(sim_spec);
-    options.speed = speed_arg.empty() ? spec.sim.speed : ParseSpeed(speed_arg);
+    options.time_factor = time_factor_arg.empty() ? spec.sim.time_factor : ParseTimeFactor(time_factor_arg);
     options.remote_mode = swarm::sim::ParseRemoteMode(remote_mode_arg.empty() ? spec.sim.remote_bodies : remote_mode_arg,
                                                       remote_mode_arg.empty() ? "sim.remote_bodies" : "--remote-mode");
     swarm::sim::Validate(options);
@@ -221,7 +223,7 @@ int main(int argc, char** argv) {
   try {
     // Write batching: a tick's samples (every robot's mocap pose, telemetry,
     // events) leave in a few datagrams instead of one each, so a large trial
-    // at a high speed factor stays within what the recorder's host receives
+    // at a high time factor stays within what the recorder's host receives
     // without loss (ground_station/README.md, "Benchmark"). SimNode flushes
     // once per tick.
     swarm::dds::ParticipantOptions participant_options = swarm::common::MakeParticipantOptions(dds, "sim_agents");
