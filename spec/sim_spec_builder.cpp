@@ -53,7 +53,7 @@ void PlaceRobots(TrialSpec* spec) {
     for (size_t j = 0; j < spec->robots.size(); ++j) {
       const RobotSlot& o = spec->robots[j];
       if (j == self || !(o.has_start_pose || j < self)) continue;
-      if (std::hypot(o.start_pose.x_m - x, o.start_pose.y_m - y) < robot_clear_m) return false;
+      if (std::hypot(o.start_pose_W.x_m - x, o.start_pose_W.y_m - y) < robot_clear_m) return false;
     }
     return true;
   };
@@ -64,7 +64,7 @@ void PlaceRobots(TrialSpec* spec) {
     for (int attempt = 0; attempt < 20000 && !placed; ++attempt) {
       const double x = ux(rng), y = uy(rng);
       if (!arena.Contains({x, y}) || arena.WallDistance({x, y}) < wall_clear_m || !clear(x, y, i)) continue;
-      slot.start_pose = {x, y, uyaw(rng)};
+      slot.start_pose_W = {x, y, uyaw(rng)};
       placed = true;
     }
     if (!placed) {
@@ -88,7 +88,7 @@ sim::SimSpec BuildSimSpec(const TrialSpec& spec, const std::vector<std::string>&
     sim::RobotSpec r;
     r.id = slot.id;
     r.mocap_subject = slot.mocap_subject;
-    r.start = slot.start_pose;
+    r.start = slot.start_pose_W;
     r.body = sim::BodyKind::kSim;
     out.robots.push_back(r);
   }

@@ -224,9 +224,9 @@ void ParseRobot(YamlMap m, RobotSlot* slot) {
     YamlMap s(m.Take("start"), m.KeyPath("start"), m.file());
     if (!s.Has("x_m") && !s.Has("x_mm") && !s.Has("x_cm")) s.Fail("x_m", "missing required key");
     if (!s.Has("y_m") && !s.Has("y_mm") && !s.Has("y_cm")) s.Fail("y_m", "missing required key");
-    slot->start_pose.x_m = *s.Quantity("x", Dimension::kLength, -kMaxArena_m, kMaxArena_m);
-    slot->start_pose.y_m = *s.Quantity("y", Dimension::kLength, -kMaxArena_m, kMaxArena_m);
-    slot->start_pose.yaw_rad = s.Quantity("yaw", Dimension::kAngle, -2.0 * kPi, 2.0 * kPi).value_or(0.0);
+    slot->start_pose_W.x_m = *s.Quantity("x", Dimension::kLength, -kMaxArena_m, kMaxArena_m);
+    slot->start_pose_W.y_m = *s.Quantity("y", Dimension::kLength, -kMaxArena_m, kMaxArena_m);
+    slot->start_pose_W.yaw_rad = s.Quantity("yaw", Dimension::kAngle, -2.0 * kPi, 2.0 * kPi).value_or(0.0);
     slot->has_start_pose = true;
     s.RejectUnknown();
   }

@@ -70,7 +70,7 @@ TEST(SpecLoader, ParsesTheBaseSpecIntoSiUnits) {
   EXPECT_EQ(spec.robots[0].mocap_subject, "r1");
   EXPECT_FALSE(spec.robots[0].has_start_pose);
   EXPECT_TRUE(spec.robots[1].has_start_pose);
-  EXPECT_NEAR(spec.robots[1].start_pose.yaw_rad, M_PI / 2, 1e-12);
+  EXPECT_NEAR(spec.robots[1].start_pose_W.yaw_rad, M_PI / 2, 1e-12);
   EXPECT_DOUBLE_EQ(spec.controller.impact_range_m, 0.15);
   EXPECT_DOUBLE_EQ(spec.controller.memory_time_s, 120.0);
   EXPECT_DOUBLE_EQ(spec.stop.coverage, 0.95);
@@ -223,8 +223,8 @@ TEST(SpecLoader, DeadEndArenaIsTheSimulatorsPolygon) {
   // Robots were placed inside it.
   for (const RobotSlot& slot : spec.robots) {
     EXPECT_FALSE(slot.has_start_pose);
-    EXPECT_GT(slot.start_pose.x_m, -0.5);
-    EXPECT_LT(std::abs(slot.start_pose.y_m), 0.125);
+    EXPECT_GT(slot.start_pose_W.x_m, -0.5);
+    EXPECT_LT(std::abs(slot.start_pose_W.y_m), 0.125);
   }
   const SpecError e = ErrorOf(ReplaceLine(text, 4, "  theta_deg: 200"));
   EXPECT_EQ(e.key(), "arena.theta_deg");
@@ -248,12 +248,12 @@ TEST(SpecLoader, DeadEndCornerIsTheDefault) {
 TEST(SpecLoader, UnplacedRobotsArePlacedDeterministicallyAndApart) {
   const TrialSpec a = ParseTrialSpec(kBase);
   const TrialSpec b = ParseTrialSpec(kBase);
-  EXPECT_EQ(a.robots[0].start_pose, b.robots[0].start_pose);
+  EXPECT_EQ(a.robots[0].start_pose_W, b.robots[0].start_pose_W);
   EXPECT_FALSE(a.robots[0].has_start_pose);
-  const double d = std::hypot(a.robots[0].start_pose.x_m - 0.5, a.robots[0].start_pose.y_m - 0.5);
+  const double d = std::hypot(a.robots[0].start_pose_W.x_m - 0.5, a.robots[0].start_pose_W.y_m - 0.5);
   EXPECT_GE(d, 0.07);
   const TrialSpec c = ParseTrialSpec(std::string(kBase) + "sim: {seed: 99}\n");
-  EXPECT_NE(a.robots[0].start_pose, c.robots[0].start_pose);
+  EXPECT_NE(a.robots[0].start_pose_W, c.robots[0].start_pose_W);
 }
 
 TEST(SpecLoader, PolygonArenaWithObstacle) {

@@ -60,8 +60,8 @@ struct RobotSlot {
   std::string id;             // robot id, [A-Za-z0-9_-]+
   SlotMode mode = SlotMode::kAuto;
   std::string mocap_subject;  // defaults to the id
-  bool has_start_pose = false;  // false: start_pose was placed by the loader (seeded, clear of walls and robots)
-  wire::Pose2D start_pose;      // mocap frame; used when the slot is simulated
+  bool has_start_pose = false;  // false: start_pose_W was placed by the loader (seeded, clear of walls and robots)
+  wire::Pose2D start_pose_W;    // start pose in the mocap (arena) frame W; used when the slot is simulated
 };
 
 struct ViconSettings {

@@ -88,7 +88,7 @@ std::vector<Robot> RobotsOf(const spec::TrialSpec& spec, const std::string& robo
   std::string id;
   while (std::getline(ss, id, ',')) {
     for (const spec::RobotSlot& slot : spec.robots) {
-      if (slot.id == id) robots.push_back({slot.id, slot.mocap_subject, {}, slot.start_pose.yaw_rad});
+      if (slot.id == id) robots.push_back({slot.id, slot.mocap_subject, {}, slot.start_pose_W.yaw_rad});
     }
   }
   const double x0 = spec.arena.x_min_m + 0.04, x1 = spec.arena.x_max_m - 0.04;
