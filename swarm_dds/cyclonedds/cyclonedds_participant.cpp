@@ -259,16 +259,14 @@ std::string DomainConfig(const ParticipantOptions& options) {
   // The participant lease is what a Fast DDS 2.9 reader goes by to see a
   // Cyclone writer of a killed process go (it does not time out the
   // writer's own 1 s liveliness lease across hosts): Cyclone's default is
-  // 10 s. 1.3 s, with SPDP every 100 ms so that only 13 lost announcements
-  // in a row end it (Cyclone would otherwise announce at 80 % of the lease);
-  // a Fast DDS ground station reports a killed Cyclone robot after 1.3-1.45 s,
-  // inside the 1.5 s the design asks for. Not 1 s: with a lease of 1.2 s or
-  // less, a Fast DDS reader no longer notices a Cyclone writer deleted while
-  // its participant lives on (InstanceLost.WriterGoneCycloneToFast: never
-  // within 30 s; 1.3-1.6 s with 1.3 s).
+  // 10 s. 1 s, as Fast DDS's own (fastdds_participant.cpp), with SPDP every
+  // 100 ms so that only 10 lost announcements in a row end it (Cyclone would
+  // otherwise announce at 80 % of the lease). Equal leases matter in mixed
+  // trials: with the robot's longer than the station's, a cut between the two
+  // ended the match on one side only, and it never re-formed after the heal.
   // A user configuration that sets them wins (it comes after).
   const std::string discovery =
-      "<Discovery><LeaseDuration>1.3s</LeaseDuration><SPDPInterval>100ms</SPDPInterval></Discovery>";
+      "<Discovery><LeaseDuration>1s</LeaseDuration><SPDPInterval>100ms</SPDPInterval></Discovery>";
   std::string config = "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain id=\"any\">" + discovery +
                        (internal.empty() ? "" : "<Internal>" + internal + "</Internal>") + "</Domain></CycloneDDS>";
   std::string user = ConfigString(options.config_file);

@@ -34,4 +34,12 @@ if(SWARM_BUILD_TESTS)
       LABELS vlab TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK vlab
       ENVIRONMENT "SWARM_BUILD_DIR=${CMAKE_BINARY_DIR}")
   endforeach()
+  # A cut about as long as the participant leases, between a Cyclone robot
+  # and a Fast DDS station: both sides must match again after the heal.
+  add_test(NAME vlab.shortcut.mixed
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenario --check --cut-s 1.1
+                   --out ${CMAKE_BINARY_DIR}/vlab/shortcut-mixed partition mixed)
+  set_tests_properties(vlab.shortcut.mixed PROPERTIES
+    LABELS vlab TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK vlab
+    ENVIRONMENT "SWARM_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endif()
