@@ -81,7 +81,10 @@ Arena BuildArena(const ArenaSpec& spec) {
   throw std::invalid_argument("arena.kind: unknown kind");
 }
 
-void Validate(const SimSpec& spec) {
+namespace {
+
+// The robot model and its odometry errors.
+void ValidateRobotModel(const SimSpec& spec) {
   Positive("robot_radius_m", spec.robot_radius_m);
   Positive("wheel_radius_m", spec.wheel_radius_m);
   Positive("axle_m", spec.axle_m);
@@ -98,7 +101,10 @@ void Validate(const SimSpec& spec) {
   CheckNormal("odometry_error.loop_period_ratio", o.loop_period_ratio, 0.2, 5.0);
   NonNegative("odometry_error.slip_variance_m", o.slip_variance_m);
   InRange("odometry_error.loop_jitter_sd", o.loop_jitter_sd, 0.0, 0.5);
+}
 
+// The IR, camera and mocap models.
+void ValidateSensorModels(const SimSpec& spec) {
   Positive("ir.ring_radius_m", spec.ir.ring_radius_m);
   NonNegative("ir.noise_scale", spec.ir.noise_scale);
   const ThesisIrParams& t = spec.ir.thesis;
@@ -131,10 +137,10 @@ void Validate(const SimSpec& spec) {
   InRange("mocap.dropout_prob", m.dropout_prob, 0.0, 1.0);
   NonNegative("mocap.occlusion_rate_hz", m.occlusion_rate_hz);
   Positive("mocap.occlusion_mean_s", m.occlusion_mean_s);
+}
 
-  controller::Validate(spec.controller);
-
-  const Arena arena = BuildArena(spec.arena);
+// Ids, subjects and start poses in `arena`, one robot at a time.
+void ValidateRobots(const SimSpec& spec, const Arena& arena) {
   if (spec.robots.empty()) throw std::invalid_argument("robots: at least one robot is needed");
   std::set<std::string> ids, subjects;
   const double r = spec.robot_radius_m;
@@ -173,7 +179,11 @@ void Validate(const SimSpec& spec) {
       throw std::invalid_argument("robots[" + std::to_string(i) + "].passes_through: no robot '" + other + "'");
     }
   }
-  // Pairwise start clearance on a hash grid (specs with thousands of robots).
+}
+
+// Pairwise start clearance on a hash grid (specs with thousands of robots).
+void ValidateStartClearance(const SimSpec& spec) {
+  const double r = spec.robot_radius_m;
   const double cell = 2.0 * r;
   auto key = [&](Vec2 p, int dx, int dy) {
     const int64_t cx = static_cast<int64_t>(std::floor(p.x / cell)) + dx;
@@ -199,6 +209,16 @@ void Validate(const SimSpec& spec) {
     }
     bins.emplace(key(pa, 0, 0), i);
   }
+}
+
+}  // namespace
+
+void Validate(const SimSpec& spec) {
+  ValidateRobotModel(spec);
+  ValidateSensorModels(spec);
+  controller::Validate(spec.controller);
+  ValidateRobots(spec, BuildArena(spec.arena));
+  ValidateStartClearance(spec);
 }
 
 }  // namespace swarm::sim
