@@ -155,33 +155,97 @@ void AddPossibleStandIns(const swarm::spec::TrialSpec& spec, swarm::sim::SimSpec
 
 using swarm::HostName;
 
+// The command line.
+struct Args {
+  swarm::common::DdsCliOptions dds;
+  std::string spec_path, robots_arg, remote_arg, time_factor_arg, remote_mode_arg, join_path;
+  std::string host = HostName();
+  bool no_virtual_ir = false;
+};
+
+void AddOptions(CLI::App& app, Args& a) {
+  swarm::common::AddDdsCliOptions(app, a.dds);
+  app.add_option("--spec", a.spec_path, "trial spec YAML (the ground station's format)")->required();
+  app.add_option("--robots", a.robots_arg, "comma-separated slot ids simulated here (default: the spec's sim slots)");
+  app.add_option("--remote", a.remote_arg, "comma-separated slot ids whose controller is a robot_agent --body sim");
+  // --speed: the option's old name, still accepted.
+  app.add_option("--time-factor,--speed", a.time_factor_arg,
+                 "trial time per real time, or 'max' (default: the spec's sim.time_factor)");
+  app.add_option("--remote-mode", a.remote_mode_arg,
+                 "lockstep|realtime: how the world waits for --remote bodies (default: the spec's sim.remote_bodies)");
+  app.add_option("--host", a.host, "host name reported in AgentStatus");
+  app.add_flag("--no-virtual-ir", a.no_virtual_ir,
+               "publish no sim/virtual_ir (another sim world does, and sees this one's robots through mocap)");
+  app.add_option("--join", a.join_path,
+                 "hand-over file (sim_agents/handover.h): take its robots over in the running trial; they are the "
+                 "robots simulated here");
+}
+
+// The world and the node's options from the spec and the command line.
+// Throws naming the file, key or option.
+void Configure(const Args& a, swarm::sim::SimSpec* sim_spec, swarm::sim::SimNodeOptions* options) {
+  options->host = a.host;
+  swarm::spec::TrialSpec spec = swarm::spec::LoadTrialSpec(a.spec_path);
+  std::vector<std::string> robots = SplitIds(a.robots_arg);
+  if (!a.join_path.empty()) {
+    options->handover = swarm::sim::ReadHandover(a.join_path);
+    std::vector<std::string> joining;
+    for (const auto& r : options->handover.robots) joining.push_back(r.robot_id);
+    if (!robots.empty() && std::set<std::string>(robots.begin(), robots.end()) !=
+                               std::set<std::string>(joining.begin(), joining.end())) {
+      throw std::invalid_argument("--robots " + a.robots_arg + ": must be the hand-over's robots (or left out)");
+    }
+    robots = joining;
+  }
+  *sim_spec = BuildSpec(spec, robots, SplitIds(a.remote_arg));
+  PlaceStandIns(options->handover, sim_spec);
+  AddPossibleStandIns(spec, sim_spec);
+  if (a.no_virtual_ir) {
+    for (auto& r : sim_spec->robots) r.wants_virtual_ir = false;
+  }
+  swarm::sim::Validate(*sim_spec);
+  options->time_factor = a.time_factor_arg.empty() ? spec.sim.time_factor : ParseTimeFactor(a.time_factor_arg);
+  const bool mode_given = !a.remote_mode_arg.empty();
+  options->remote_mode = swarm::sim::ParseRemoteMode(mode_given ? a.remote_mode_arg : spec.sim.remote_bodies,
+                                                     mode_given ? "--remote-mode" : "sim.remote_bodies");
+  swarm::sim::Validate(*options);
+}
+
+// Serves trials until SIGINT / SIGTERM. Throws on a DDS failure.
+void Serve(const swarm::common::DdsCliOptions& dds, const swarm::sim::SimSpec& sim_spec,
+           const swarm::sim::SimNodeOptions& options) {
+  // Write batching: a tick's samples (every robot's mocap pose, telemetry,
+  // events) leave in a few datagrams instead of one each, so a large trial
+  // at a high time factor stays within what the recorder's host receives
+  // without loss (ground_station/README.md, "Benchmark"). SimNode flushes
+  // once per tick.
+  swarm::dds::ParticipantOptions participant_options = swarm::common::MakeParticipantOptions(dds, "sim_agents");
+  participant_options.write_batching = true;
+  auto participant = swarm::dds::Participant::Create(participant_options);
+  swarm::sim::SimNode node(*participant, sim_spec, options);
+  size_t sims = 0, remotes = 0, reals = 0;
+  for (const auto& r : sim_spec.robots) {
+    sims += r.body == swarm::sim::BodyKind::kSim;
+    remotes += r.body == swarm::sim::BodyKind::kRemote;
+    reals += r.body == swarm::sim::BodyKind::kReal;
+  }
+  spdlog::info("domain {} ({}): {} sim robots, {} remote bodies, {} real robots; waiting for START", dds.domain,
+               dds.dds, sims, remotes, reals);
+  node.Run([] { return swarm::common::StopRequested(); });
+  spdlog::info("stopped after {} trials, {} ticks, {} remote timeouts, {} write failures", node.trials_started(),
+               node.ticks_run(), node.remote_timeouts(), node.write_failures());
+  swarm::common::SetShutdownStage("leaving the DDS domain (deleting the world's writers, readers and participant)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sim_agents: simulated e-puck robots (and remote sim bodies) for a trial, over DDS"};
-  swarm::common::DdsCliOptions dds;
-  swarm::common::AddDdsCliOptions(app, dds);
-  std::string spec_path, robots_arg, remote_arg, time_factor_arg, host = HostName();
-  app.add_option("--spec", spec_path, "trial spec YAML (the ground station's format)")->required();
-  app.add_option("--robots", robots_arg, "comma-separated slot ids simulated here (default: the spec's sim slots)");
-  app.add_option("--remote", remote_arg, "comma-separated slot ids whose controller is a robot_agent --body sim");
-  // --speed: the option's old name, still accepted.
-  app.add_option("--time-factor,--speed", time_factor_arg,
-                 "trial time per real time, or 'max' (default: the spec's sim.time_factor)");
-  std::string remote_mode_arg;
-  app.add_option("--remote-mode", remote_mode_arg,
-                 "lockstep|realtime: how the world waits for --remote bodies (default: the spec's sim.remote_bodies)");
-  app.add_option("--host", host, "host name reported in AgentStatus");
-  std::string join_path;
-  bool no_virtual_ir = false;
-  app.add_flag("--no-virtual-ir", no_virtual_ir,
-               "publish no sim/virtual_ir (another sim world does, and sees this one's robots through mocap)");
-  app.add_option("--join", join_path,
-                 "hand-over file (sim_agents/handover.h): take its robots over in the running trial; they are the "
-                 "robots simulated here");
+  Args args;
+  AddOptions(app, args);
   CLI11_PARSE(app, argc, argv);
   try {
-    swarm::common::SetupLogging("sim_agents", dds.log_level);
+    swarm::common::SetupLogging("sim_agents", args.dds.log_level);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_agents: %s\n", e.what());
     return 2;
@@ -189,31 +253,8 @@ int main(int argc, char** argv) {
 
   swarm::sim::SimSpec sim_spec;
   swarm::sim::SimNodeOptions options;
-  options.host = host;
   try {
-    swarm::spec::TrialSpec spec = swarm::spec::LoadTrialSpec(spec_path);
-    std::vector<std::string> robots = SplitIds(robots_arg);
-    if (!join_path.empty()) {
-      options.handover = swarm::sim::ReadHandover(join_path);
-      std::vector<std::string> joining;
-      for (const auto& r : options.handover.robots) joining.push_back(r.robot_id);
-      if (!robots.empty() && std::set<std::string>(robots.begin(), robots.end()) !=
-                                 std::set<std::string>(joining.begin(), joining.end())) {
-        throw std::invalid_argument("--robots " + robots_arg + ": must be the hand-over's robots (or left out)");
-      }
-      robots = joining;
-    }
-    sim_spec = BuildSpec(spec, robots, SplitIds(remote_arg));
-    PlaceStandIns(options.handover, &sim_spec);
-    AddPossibleStandIns(spec, &sim_spec);
-    if (no_virtual_ir) {
-      for (auto& r : sim_spec.robots) r.wants_virtual_ir = false;
-    }
-    swarm::sim::Validate(sim_spec);
-    options.time_factor = time_factor_arg.empty() ? spec.sim.time_factor : ParseTimeFactor(time_factor_arg);
-    options.remote_mode = swarm::sim::ParseRemoteMode(remote_mode_arg.empty() ? spec.sim.remote_bodies : remote_mode_arg,
-                                                      remote_mode_arg.empty() ? "sim.remote_bodies" : "--remote-mode");
-    swarm::sim::Validate(options);
+    Configure(args, &sim_spec, &options);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -221,27 +262,7 @@ int main(int argc, char** argv) {
 
   swarm::common::InstallStopSignals();
   try {
-    // Write batching: a tick's samples (every robot's mocap pose, telemetry,
-    // events) leave in a few datagrams instead of one each, so a large trial
-    // at a high time factor stays within what the recorder's host receives
-    // without loss (ground_station/README.md, "Benchmark"). SimNode flushes
-    // once per tick.
-    swarm::dds::ParticipantOptions participant_options = swarm::common::MakeParticipantOptions(dds, "sim_agents");
-    participant_options.write_batching = true;
-    auto participant = swarm::dds::Participant::Create(participant_options);
-    swarm::sim::SimNode node(*participant, sim_spec, options);
-    size_t sims = 0, remotes = 0, reals = 0;
-    for (const auto& r : sim_spec.robots) {
-      sims += r.body == swarm::sim::BodyKind::kSim;
-      remotes += r.body == swarm::sim::BodyKind::kRemote;
-      reals += r.body == swarm::sim::BodyKind::kReal;
-    }
-    spdlog::info("domain {} ({}): {} sim robots, {} remote bodies, {} real robots; waiting for START", dds.domain,
-                 dds.dds, sims, remotes, reals);
-    node.Run([] { return swarm::common::StopRequested(); });
-    spdlog::info("stopped after {} trials, {} ticks, {} remote timeouts, {} write failures", node.trials_started(),
-                 node.ticks_run(), node.remote_timeouts(), node.write_failures());
-    swarm::common::SetShutdownStage("leaving the DDS domain (deleting the world's writers, readers and participant)");
+    Serve(args.dds, sim_spec, options);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
