@@ -71,74 +71,82 @@ AgentCore::BodyAction AgentCore::HandleCommand(const wire::TrialCommand& c) {
 
   switch (c.action) {
     case wire::TrialAction::kPrepare:
-      if (fault_latched_ || running()) return BodyAction::kNone;
-      trial_id_ = c.trial_id;
-      t_ns_ = 0;
-      try {
-        controller::Validate(c.params);
-      } catch (const std::invalid_argument& e) {
-        SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": " + e.what());
-        return BodyAction::kNone;
-      }
-      SetState(AgentState::kReady, "");
-      return BodyAction::kNone;
-
-    case wire::TrialAction::kStart: {
-      if (fault_latched_) {
-        SetState(AgentState::kFault, "trial " + c.trial_id + " not started: body or loop failed earlier");
-        return BodyAction::kNone;
-      }
-      BodyAction action = BodyAction::kStartTrial;
-      if (running()) {
-        if (current) return BodyAction::kNone;
-        EndTrial("preempted by trial " + c.trial_id);
-      }
-      trial_id_ = c.trial_id;
-      t_ns_ = 0;
-      const std::optional<ChosenCalibration> calibration =
-          ChooseCalibration(c, identity_.robot_id, options_.local_calibrations);
-      const bool takeover = takeover_ && takeover_->trial_id == c.trial_id;
-      const uint64_t seed = takeover ? takeover_->seed : controller::RobotSeed(c.seed, identity_.robot_id);
-      try {
-        controller_ = std::make_unique<controller::Controller>(
-            c.params, seed, calibration ? calibration->calibration : wire::OdometryCalibration{});
-      } catch (const std::invalid_argument& e) {
-        controller_.reset();
-        SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": " + e.what());
-        return BodyAction::kStopMotors;
-      }
-      duration_s_ = c.duration_s;
-      ticks_to_telemetry_ = telemetry_period_ticks_;
-      event_seq_ = 0;
-      telemetry_seq_ = 0;
-      overruns_ = 0;
-      last_status_tick_ = 0;
-      std::string detail = "seed=" + std::to_string(seed);
-      if (takeover) {
-        try {
-          detail += TakeOver();
-        } catch (const std::exception& e) {
-          controller_.reset();
-          SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": hand-over: " + e.what());
-          return BodyAction::kStopMotors;
-        }
-      }
-      if (calibration) detail += std::string(" calibration=") + calibration->source;
-      SetState(AgentState::kRunning, "");
-      PublishEvent(EventKind::kTrialStart, detail);
-      return action;
-    }
-
+      return Prepare(c);
+    case wire::TrialAction::kStart:
+      return Start(c, current);
     case wire::TrialAction::kStop:
     case wire::TrialAction::kAbort:
-      if (!current) return BodyAction::kNone;
-      if (running()) {
-        EndTrial(c.action == wire::TrialAction::kStop ? "stop" : "abort");
-        return BodyAction::kStopMotors;
-      }
-      if (state_ == AgentState::kReady) SetState(AgentState::kFinished, "");
-      return BodyAction::kNone;
+      return StopOrAbort(c, current);
   }
+  return BodyAction::kNone;
+}
+
+AgentCore::BodyAction AgentCore::Prepare(const wire::TrialCommand& c) {
+  if (fault_latched_ || running()) return BodyAction::kNone;
+  trial_id_ = c.trial_id;
+  t_ns_ = 0;
+  try {
+    controller::Validate(c.params);
+  } catch (const std::invalid_argument& e) {
+    SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": " + e.what());
+    return BodyAction::kNone;
+  }
+  SetState(AgentState::kReady, "");
+  return BodyAction::kNone;
+}
+
+AgentCore::BodyAction AgentCore::Start(const wire::TrialCommand& c, bool current) {
+  if (fault_latched_) {
+    SetState(AgentState::kFault, "trial " + c.trial_id + " not started: body or loop failed earlier");
+    return BodyAction::kNone;
+  }
+  if (running()) {
+    if (current) return BodyAction::kNone;
+    EndTrial("preempted by trial " + c.trial_id);
+  }
+  trial_id_ = c.trial_id;
+  t_ns_ = 0;
+  const std::optional<ChosenCalibration> calibration =
+      ChooseCalibration(c, identity_.robot_id, options_.local_calibrations);
+  const bool takeover = takeover_ && takeover_->trial_id == c.trial_id;
+  const uint64_t seed = takeover ? takeover_->seed : controller::RobotSeed(c.seed, identity_.robot_id);
+  try {
+    controller_ = std::make_unique<controller::Controller>(
+        c.params, seed, calibration ? calibration->calibration : wire::OdometryCalibration{});
+  } catch (const std::invalid_argument& e) {
+    controller_.reset();
+    SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": " + e.what());
+    return BodyAction::kStopMotors;
+  }
+  duration_s_ = c.duration_s;
+  ticks_to_telemetry_ = telemetry_period_ticks_;
+  event_seq_ = 0;
+  telemetry_seq_ = 0;
+  overruns_ = 0;
+  last_status_tick_ = 0;
+  std::string detail = "seed=" + std::to_string(seed);
+  if (takeover) {
+    try {
+      detail += TakeOver();
+    } catch (const std::exception& e) {
+      controller_.reset();
+      SetState(AgentState::kFault, std::string("trial ") + c.trial_id + ": hand-over: " + e.what());
+      return BodyAction::kStopMotors;
+    }
+  }
+  if (calibration) detail += std::string(" calibration=") + calibration->source;
+  SetState(AgentState::kRunning, "");
+  PublishEvent(EventKind::kTrialStart, detail);
+  return BodyAction::kStartTrial;
+}
+
+AgentCore::BodyAction AgentCore::StopOrAbort(const wire::TrialCommand& c, bool current) {
+  if (!current) return BodyAction::kNone;
+  if (running()) {
+    EndTrial(c.action == wire::TrialAction::kStop ? "stop" : "abort");
+    return BodyAction::kStopMotors;
+  }
+  if (state_ == AgentState::kReady) SetState(AgentState::kFinished, "");
   return BodyAction::kNone;
 }
 

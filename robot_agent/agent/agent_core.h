@@ -114,6 +114,10 @@ class AgentCore {
  private:
   void SetState(wire::AgentState state, const std::string& message);
   void EndTrial(const std::string& why);
+  // HandleCommand's three kinds of command, for this robot and not seen before.
+  BodyAction Prepare(const wire::TrialCommand& c);
+  BodyAction Start(const wire::TrialCommand& c, bool current);
+  BodyAction StopOrAbort(const wire::TrialCommand& c, bool current);
   // Restores takeover_ into the new controller; the TRIAL_START detail's tail.
   std::string TakeOver();
   wire::RobotEvent NewEvent(wire::EventKind kind);  // header fields, next seq
