@@ -90,6 +90,57 @@ struct TestStation {
 
 
 
+// The same controller, seed and script in this process: its events up to
+// `last_tick` and its pose at every tick to a little past it.
+struct ReferenceRun {
+  std::vector<controller::Event> events;
+  std::map<uint64_t, wire::Pose2D> pose_at;
+};
+
+ReferenceRun RunReference(const wire::ControllerParams& params, uint64_t seed, uint64_t last_tick) {
+  body::ReplayBody body(body::LoadReplayScript(kScript));
+  body.OnTrialStart();
+  controller::Controller reference(params, seed);
+  ReferenceRun run;
+  controller::WheelCommand cmd;
+  for (uint64_t t = 0; t < last_tick + 200; ++t) {
+    const controller::StepOutput out = reference.Step(body.Exchange(cmd));
+    if (reference.tick() <= last_tick) run.events.insert(run.events.end(), out.events.begin(), out.events.end());
+    run.pose_at[reference.tick()] = out.pose_odom;
+    cmd = out.command;
+  }
+  return run;
+}
+
+// The agent's events: contiguous seq from 0, trial_start first, trial_stop
+// last, the controller's events in between, identical to `expected`.
+void ExpectTheControllersEvents(const std::vector<wire::RobotEvent>& events, const std::string& trial_id,
+                                const std::vector<controller::Event>& expected) {
+  ASSERT_GE(events.size(), 2u);
+  for (size_t i = 0; i < events.size(); ++i) {
+    ASSERT_EQ(events[i].seq, i) << "event lost or reordered";
+    EXPECT_EQ(events[i].robot_id, "epuck-11");
+    EXPECT_EQ(events[i].trial_id, trial_id);
+  }
+  EXPECT_EQ(events.front().kind, wire::EventKind::kTrialStart);
+  EXPECT_EQ(events.back().detail, "stop");
+  const size_t controller_events = events.size() - 2;
+  ASSERT_GE(controller_events, 8u);  // the first two obstacles: confirm, camera, store, repel each
+  ASSERT_GE(expected.size(), controller_events);
+  for (size_t i = 0; i < controller_events; ++i) {
+    const wire::RobotEvent& got = events[i + 1];
+    const controller::Event& want = expected[i];
+    EXPECT_EQ(got.kind, want.kind) << i;
+    EXPECT_EQ(got.pose, want.pose_odom) << i;
+    EXPECT_EQ(got.point_x_m, want.point_x_m) << i;
+    EXPECT_EQ(got.point_y_m, want.point_y_m) << i;
+    EXPECT_EQ(got.obstacle_kind, want.obstacle_kind) << i;
+    EXPECT_EQ(got.camera_class, want.camera_class) << i;
+    EXPECT_EQ(got.sensor, want.sensor) << i;
+    EXPECT_EQ(got.angle_rad, want.angle_rad) << i;
+  }
+}
+
 class AgentEndToEnd : public ::testing::TestWithParam<Pairing> {};
 
 TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
@@ -135,50 +186,13 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
   std::lock_guard lock(o.mutex);
   EXPECT_EQ(o.telemetry.size(), telemetry_after_stop) << "telemetry after STOP";
 
-  // Reference: the same controller, seed and script, in this process.
-  body::ReplayBody body(body::LoadReplayScript(kScript));
-  body.OnTrialStart();
-  controller::Controller reference(start.params, controller::RobotSeed(42, "epuck-11"));
-  const uint64_t last_tick = o.telemetry.back().tick;
-  std::vector<controller::Event> expected;
-  std::map<uint64_t, wire::Pose2D> pose_at;
-  controller::WheelCommand cmd;
-  for (uint64_t t = 0; t < last_tick + 200; ++t) {
-    const controller::StepOutput out = reference.Step(body.Exchange(cmd));
-    if (reference.tick() <= last_tick) expected.insert(expected.end(), out.events.begin(), out.events.end());
-    pose_at[reference.tick()] = out.pose_odom;
-    cmd = out.command;
-  }
-
-  // Events: contiguous seq from 0, trial_start first, trial_stop last, the
-  // controller's events in between, identical.
-  ASSERT_GE(o.events.size(), 2u);
-  for (size_t i = 0; i < o.events.size(); ++i) {
-    ASSERT_EQ(o.events[i].seq, i) << "event lost or reordered";
-    EXPECT_EQ(o.events[i].robot_id, "epuck-11");
-    EXPECT_EQ(o.events[i].trial_id, start.trial_id);
-  }
-  EXPECT_EQ(o.events.front().kind, wire::EventKind::kTrialStart);
-  EXPECT_EQ(o.events.back().detail, "stop");
-  const size_t controller_events = o.events.size() - 2;
-  ASSERT_GE(controller_events, 8u);  // the first two obstacles: confirm, camera, store, repel each
-  ASSERT_GE(expected.size(), controller_events);
-  for (size_t i = 0; i < controller_events; ++i) {
-    const wire::RobotEvent& got = o.events[i + 1];
-    const controller::Event& want = expected[i];
-    EXPECT_EQ(got.kind, want.kind) << i;
-    EXPECT_EQ(got.pose, want.pose_odom) << i;
-    EXPECT_EQ(got.point_x_m, want.point_x_m) << i;
-    EXPECT_EQ(got.point_y_m, want.point_y_m) << i;
-    EXPECT_EQ(got.obstacle_kind, want.obstacle_kind) << i;
-    EXPECT_EQ(got.camera_class, want.camera_class) << i;
-    EXPECT_EQ(got.sensor, want.sensor) << i;
-    EXPECT_EQ(got.angle_rad, want.angle_rad) << i;
-  }
+  const ReferenceRun reference =
+      RunReference(start.params, controller::RobotSeed(42, "epuck-11"), o.telemetry.back().tick);
+  ExpectTheControllersEvents(o.events, start.trial_id, reference.events);
   // Telemetry: poses equal the reference's at the same tick (best effort: most arrive).
   EXPECT_GT(o.telemetry.size(), 150u);
   for (const wire::Telemetry& t : o.telemetry) {
-    ASSERT_EQ(t.pose, pose_at.at(t.tick)) << "tick " << t.tick;
+    ASSERT_EQ(t.pose, reference.pose_at.at(t.tick)) << "tick " << t.tick;
     ASSERT_EQ(t.trial_id, start.trial_id);
   }
 

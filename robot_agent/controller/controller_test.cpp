@@ -510,7 +510,39 @@ TEST(Controller, BraitenbergRepelTurnsAwayUntilClear) {
 // 0.8 m square box with a parked robot at (0.15, 0.15). IR reads 1000 on a
 // sensor whose ray meets a wall or the parked robot within 2 cm of the rim;
 // the camera answers 3 ticks after a request: robot when the parked robot is near.
-// Checks the memory and banned-area rules on every event of a long run.
+struct BoxWorld {
+  const std::array<double, 8> bearing_deg{-17.2, -45.8, -90, -151.5, 151.5, 90, 45.8, 17.2};
+  const double lo = -0.4, hi = 0.4, parked_x = 0.15, parked_y = 0.15, r = 0.035;
+
+  bool RayHits(const wire::Pose2D& pose, double bearing, double reach) const {
+    const double a = pose.yaw_rad + bearing;
+    const double cos_a = std::cos(a), sin_a = std::sin(a);  // once per ray, not per step
+    for (double s = 0.0; s <= reach; s += 0.002) {
+      const double x = pose.x_m + (r + s) * cos_a, y = pose.y_m + (r + s) * sin_a;
+      if (std::hypot(x - parked_x, y - parked_y) < r) return true;
+      if (x < lo || x > hi || y < lo || y > hi) return true;
+    }
+    return false;
+  }
+
+  // What the robot at `pose` senses; the camera's answer when `answer_due`.
+  SensorFrame Sense(const wire::Pose2D& pose, bool answer_due) const {
+    SensorFrame f;
+    for (int i = 0; i < 8; ++i) {
+      if (RayHits(pose, DegToRad(bearing_deg[i]), 0.02)) f.ir[i] = 1000;
+    }
+    if (answer_due) {
+      // The parked robot when it is what the robot bumped into (a wrong
+      // "boundary" there would, de-duplicated against any kind, keep every
+      // later robot point at that spot out of the memory).
+      const bool robot = std::hypot(pose.x_m - parked_x, pose.y_m - parked_y) < 2 * r + 0.04;
+      f.camera = robot ? CameraClass::kRobot : CameraClass::kBoundary;
+    }
+    return f;
+  }
+};
+
+// Checks the memory and banned-area rules on every event of a long run in the box world.
 TEST(Controller, BoxWorldInvariants) {
 #if defined(__SOFTFP__)
   // 200,000 ticks of ray casting: 0.2 s on x86-64, 65 s under qemu-aarch64,
@@ -522,36 +554,12 @@ TEST(Controller, BoxWorldInvariants) {
   Params p;
   p.memory_time_s = 20.0;
   Controller c(p, 2024);
-  const std::array<double, 8> bearing_deg{-17.2, -45.8, -90, -151.5, 151.5, 90, 45.8, 17.2};
-  const double lo = -0.4, hi = 0.4, parked_x = 0.15, parked_y = 0.15, r = 0.035;
-  auto ray_hits = [&](const wire::Pose2D& pose, double bearing, double reach, bool* robot) {
-    const double a = pose.yaw_rad + bearing;
-    const double cos_a = std::cos(a), sin_a = std::sin(a);  // once per ray, not per step
-    for (double s = 0.0; s <= reach; s += 0.002) {
-      const double x = pose.x_m + (r + s) * cos_a, y = pose.y_m + (r + s) * sin_a;
-      if (std::hypot(x - parked_x, y - parked_y) < r) return *robot = true, true;
-      if (x < lo || x > hi || y < lo || y > hi) return *robot = false, true;
-    }
-    return false;
-  };
+  const BoxWorld world;
   int64_t request_tick = -1;
   std::map<std::pair<long, long>, uint64_t> escaped_at;  // robot points, by position in um
   int banned = 0, forgotten = 0, stored = 0;
   for (int t = 0; t < 200000; ++t) {
-    const wire::Pose2D pose = c.pose_odom();
-    SensorFrame f;
-    for (int i = 0; i < 8; ++i) {
-      bool robot = false;
-      if (ray_hits(pose, DegToRad(bearing_deg[i]), 0.02, &robot)) f.ir[i] = 1000;
-    }
-    if (request_tick >= 0 && t == request_tick + 3) {
-      // The parked robot when it is what the robot bumped into (a wrong
-      // "boundary" there would, de-duplicated against any kind, keep every
-      // later robot point at that spot out of the memory).
-      const bool robot = std::hypot(pose.x_m - parked_x, pose.y_m - parked_y) < 2 * r + 0.04;
-      f.camera = robot ? CameraClass::kRobot : CameraClass::kBoundary;
-    }
-    const StepOutput out = c.Step(f);
+    const StepOutput out = c.Step(world.Sense(c.pose_odom(), request_tick >= 0 && t == request_tick + 3));
     if (out.command.camera_request) request_tick = t;
     for (const Event& e : out.events) {
       const auto key = std::make_pair(std::lround(e.point_x_m * 1e6), std::lround(e.point_y_m * 1e6));
