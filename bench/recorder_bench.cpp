@@ -223,6 +223,37 @@ long long RcvbufErrors() {
   return value;
 }
 
+// A `publish` process of this benchmark, its stdout read through `out`.
+struct Publisher {
+  pid_t pid;
+  FILE* out;
+};
+
+// `procs` publisher processes sharing the 100 publishers between them; fewer
+// (those started before) if a pipe cannot be made.
+std::vector<Publisher> StartPublishers(const char* self, const std::string& vendor, double rate, double seconds,
+                                       int procs, int tick_ms) {
+  std::vector<Publisher> children;
+  for (int c = 0; c < procs; ++c) {
+    const int first = 100 * c / procs, count = 100 * (c + 1) / procs - first;
+    int pipe_fd[2];
+    if (::pipe(pipe_fd) != 0) return children;
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::dup2(pipe_fd[1], STDOUT_FILENO);
+      ::close(pipe_fd[0]);
+      const std::string r = std::to_string(rate), s = std::to_string(seconds), d = std::to_string(kDomain),
+                        f = std::to_string(first), n = std::to_string(count), t = std::to_string(tick_ms);
+      ::execl(self, self, "publish", vendor.c_str(), r.c_str(), s.c_str(), d.c_str(), f.c_str(), n.c_str(), t.c_str(),
+              nullptr);
+      ::_exit(127);
+    }
+    ::close(pipe_fd[1]);
+    children.push_back({child, ::fdopen(pipe_fd[0], "r")});
+  }
+  return children;
+}
+
 int Dds(const char* self, const std::string& vendor, double rate, double seconds, int procs, int tick_ms) {
   const fs::path path = TempLog("dds");
   log::LogWriter writer({path.string()});
@@ -249,32 +280,12 @@ int Dds(const char* self, const std::string& vendor, double rate, double seconds
   };
   auto rec = std::make_unique<recorder::Recorder>(*p, &writer, obs);
   const long long rcvbuf_before = RcvbufErrors();
-  struct Child {
-    pid_t pid;
-    FILE* out;
-  };
-  std::vector<Child> children;
-  for (int c = 0; c < procs; ++c) {
-    const int first = 100 * c / procs, count = 100 * (c + 1) / procs - first;
-    int pipe_fd[2];
-    if (::pipe(pipe_fd) != 0) return 1;
-    const pid_t child = ::fork();
-    if (child == 0) {
-      ::dup2(pipe_fd[1], STDOUT_FILENO);
-      ::close(pipe_fd[0]);
-      const std::string r = std::to_string(rate), s = std::to_string(seconds), d = std::to_string(kDomain),
-                        f = std::to_string(first), n = std::to_string(count), t = std::to_string(tick_ms);
-      ::execl(self, self, "publish", vendor.c_str(), r.c_str(), s.c_str(), d.c_str(), f.c_str(), n.c_str(), t.c_str(),
-              nullptr);
-      ::_exit(127);
-    }
-    ::close(pipe_fd[1]);
-    children.push_back({child, ::fdopen(pipe_fd[0], "r")});
-  }
+  std::vector<Publisher> children = StartPublishers(self, vendor, rate, seconds, procs, tick_ms);
+  if (children.size() != static_cast<size_t>(procs)) return 1;
   long long sent = 0, failed = 0;
   double pub_s = 0;
   bool ok = true;
-  for (Child& c : children) {
+  for (Publisher& c : children) {
     long long s = 0, f = 0;
     double t = 0;
     ok = std::fscanf(c.out, "%lld %lld %lf", &s, &f, &t) == 3 && ok;

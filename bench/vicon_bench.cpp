@@ -86,6 +86,10 @@ void BenchParse(int objects, double seconds) {
               objects, datagram.size(), n / elapsed, n * objects / elapsed, elapsed * 1e9 / n);
 }
 
+// One function, about 90 lines: the reader's callback, the bridge's thread
+// and the sending loop share this measurement's timing state (send times,
+// latencies, counters under one mutex) for its whole length; split up, each
+// part would take all of it as arguments.
 void BenchUdpToDds(dds::Vendor writer_vendor, dds::Vendor reader_vendor, int subjects, double rate_hz,
                    double seconds, int domain) {
   auto join = [&](dds::Vendor vendor) {
