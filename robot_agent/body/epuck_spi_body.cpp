@@ -74,15 +74,8 @@ controller::SensorFrame EpuckSpiBody::ToFrame(const spi::Sensors& sensors) {
 
 controller::SensorFrame EpuckSpiBody::Exchange(const controller::WheelCommand& command) {
   if (fault_.faulted()) {
-    fault_.AwaitProbe();
     spi::Sensors probe;
-    try {
-      probe = Transact(MotorCommand(0, 0));
-    } catch (const spi::SpiError& e) {
-      ++readings_.faults;
-      fault_.ProbeFailed(e.what());
-    }
-    fault_.ProbeSucceeded();
+    fault_.Retry<spi::SpiError>([&] { probe = Transact(MotorCommand(0, 0)); }, readings_.faults);
     readings_.command = StepCommand{};
     return ToFrame(probe);
   }

@@ -8,6 +8,7 @@
 // with the body's name.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -29,16 +30,27 @@ class FaultLatch {
   // Latches the fault `why`; returns the message for the caller to throw once
   // it has tried to stop the motors.
   std::string Enter(const std::string& why);
-  // While latched, at each Exchange(): throws std::runtime_error unless a probe
-  // is due now.
-  void AwaitProbe();
-  // The probe failed with `why`: throws std::runtime_error (still faulted).
-  [[noreturn]] void ProbeFailed(const std::string& why);
-  // The probe succeeded: throws std::runtime_error until recover_after_ok
-  // probes in a row have, then releases the latch.
-  void ProbeSucceeded();
+  // While latched, at each Exchange(): throws std::runtime_error unless a
+  // probe is due now; then runs `probe()` (the zero-speed exchange, which
+  // throws BusError when it fails: counted in `faults`) and throws until
+  // recover_after_ok probes in a row have succeeded, then releases the latch.
+  template <typename BusError, typename Probe>
+  void Retry(Probe probe, uint64_t& faults) {
+    AwaitProbe();
+    try {
+      probe();
+    } catch (const BusError& e) {
+      ++faults;
+      ProbeFailed(e.what());
+    }
+    ProbeSucceeded();
+  }
 
  private:
+  void AwaitProbe();
+  [[noreturn]] void ProbeFailed(const std::string& why);
+  void ProbeSucceeded();
+
   std::string body_;
   FaultPolicy policy_;
   bool faulted_ = false;

@@ -103,14 +103,7 @@ controller::SensorFrame PipuckBody::Frame() {
 
 controller::SensorFrame PipuckBody::Exchange(const controller::WheelCommand& command) {
   if (fault_.faulted()) {
-    fault_.AwaitProbe();
-    try {
-      Transact(0, 0);
-    } catch (const i2c::I2cError& e) {
-      ++readings_.faults;
-      fault_.ProbeFailed(e.what());
-    }
-    fault_.ProbeSucceeded();
+    fault_.Retry<i2c::I2cError>([&] { Transact(0, 0); }, readings_.faults);
     readings_.command = StepCommand{};
     return Frame();
   }
