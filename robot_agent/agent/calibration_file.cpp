@@ -1,6 +1,9 @@
 #include "robot_agent/agent/calibration_file.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,38 +45,36 @@ void RequireMap(const YAML::Node& n, const Where& w, const std::string& key) {
   if (!n.IsMap()) throw std::invalid_argument(w.Of(n, key) + ": must be a map");
 }
 
-void ReadSd(const YAML::Node& n, const Where& w, const std::string& key, CalibrationEntry& e) {
+// A map of the fields `fields` names (key, member), each read with `read`;
+// any other key is an error.
+template <typename T>
+void ReadFields(const YAML::Node& n, const Where& w, const std::string& key,
+                std::initializer_list<std::pair<const char*, T CalibrationEntry::*>> fields,
+                T (*read)(const YAML::Node&, const Where&, const std::string&), CalibrationEntry& e) {
   RequireMap(n, w, key);
   for (const auto& kv : n) {
     const std::string k = kv.first.as<std::string>();
     const std::string full = key + "." + k;
-    if (k == "distance_scale") {
-      e.distance_scale_sd = Number(kv.second, w, full);
-    } else if (k == "turn_scale") {
-      e.turn_scale_sd = Number(kv.second, w, full);
-    } else if (k == "curvature_rad_per_m") {
-      e.curvature_rad_per_m_sd = Number(kv.second, w, full);
-    } else {
-      throw std::invalid_argument(w.Of(kv.first, full) + ": unknown key");
-    }
+    const auto field = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return k == f.first; });
+    if (field == fields.end()) throw std::invalid_argument(w.Of(kv.first, full) + ": unknown key");
+    e.*(field->second) = read(kv.second, w, full);
   }
 }
 
+void ReadSd(const YAML::Node& n, const Where& w, const std::string& key, CalibrationEntry& e) {
+  ReadFields<double>(n, w, key,
+                     {{"distance_scale", &CalibrationEntry::distance_scale_sd},
+                      {"turn_scale", &CalibrationEntry::turn_scale_sd},
+                      {"curvature_rad_per_m", &CalibrationEntry::curvature_rad_per_m_sd}},
+                     Number, e);
+}
+
 void ReadSegments(const YAML::Node& n, const Where& w, const std::string& key, CalibrationEntry& e) {
-  RequireMap(n, w, key);
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    const std::string full = key + "." + k;
-    if (k == "straight") {
-      e.straight_segments = Count(kv.second, w, full);
-    } else if (k == "turn") {
-      e.turn_segments = Count(kv.second, w, full);
-    } else if (k == "dropped") {
-      e.dropped_segments = Count(kv.second, w, full);
-    } else {
-      throw std::invalid_argument(w.Of(kv.first, full) + ": unknown key");
-    }
-  }
+  ReadFields<int>(n, w, key,
+                  {{"straight", &CalibrationEntry::straight_segments},
+                   {"turn", &CalibrationEntry::turn_segments},
+                   {"dropped", &CalibrationEntry::dropped_segments}},
+                  Count, e);
 }
 
 CalibrationEntry ReadEntry(const YAML::Node& n, const Where& w, const std::string& key) {
