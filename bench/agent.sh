@@ -16,7 +16,6 @@ ROOT="${ROOT:-$(cd "$(dirname "$0")/.." && pwd)}"
 BUILD="${BUILD:-$ROOT/build}"
 RB="${BUILD}-robot"
 SETTLE_S="${AGENT_SETTLE_S:-4}"
-[ -f /work/tools/ccenv ] && . /work/tools/ccenv || true
 if [ ! -f "$RB/CMakeCache.txt" ]; then
   cmake -S "$ROOT" -B "$RB" -DCMAKE_BUILD_TYPE=MinSizeRel -DSWARM_ROBOT_ONLY=ON -DSWARM_WITH_FASTDDS=OFF \
     -DSWARM_BUILD_TESTS=OFF -DSWARM_BUILD_BENCH=OFF \
