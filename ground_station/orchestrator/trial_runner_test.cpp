@@ -118,14 +118,16 @@ TEST(TrialRunner, SimTrialEndToEndCycloneDds) { ExpectCompleteSimTrial("cycloned
 
 #ifdef SWARM_SIM_AGENTS_EXE
 // The real simulator standing in for two robots, both vendors: a short trial
-// at full speed, recorded and reported.
+// at 10x, recorded and reported. (At `max` the sim outruns a loaded machine:
+// best-effort mocap is dropped until too few truth/odometry pairs are left to
+// fit a robot's scale, as the demo test below found too.)
 void ExpectRealSimAgentsTrial(const std::string& vendor, int domain) {
   const std::string spec_text =
       "trial: sim\n"
       "arena: {shape: rectangle, width_m: 1.5, height_m: 1.0}\n"
       "robots:\n  - {id: e1, mode: auto}\n  - {id: e2, mode: sim}\n"
       "stop: {duration_s: 60}\n"
-      "sim: {speed: max, seed: 5}\n"
+      "sim: {time_factor: 10, seed: 5}\n"
       "dds: {vendor: " + vendor + ", domain: " + std::to_string(domain) + "}\n"
       "discovery_timeout_s: 0.5\n";
   TrialFixture run("realsim_" + vendor, spec_text);
