@@ -167,6 +167,33 @@ TEST(World, ThesisIrConeAgainstAWallAndInACorner) {
   EXPECT_EQ(f.ir[3], 0);
 }
 
+// The `thesis` profile against a wall at a known angle: sensor 0's axis
+// tilted phi from the wall's normal, its every ray meets the wall at
+// d / cos(phi + offset), so the reading falls below the square-on one.
+TEST(World, ThesisIrConeAgainstATiltedWall) {
+  SimSpec spec = testing::PerfectSpec();
+  spec.ir.profile = IrSpec::Profile::kThesis;
+  const ThesisIrModel ir(spec.ir.thesis, spec.camera.lux, 0.0);
+  const double d = 0.04;
+  double square_on = 0.0;
+  for (const double phi_deg : {0.0, 20.0, 40.0}) {
+    const double phi = phi_deg * kPi / 180.0;
+    SimSpec s = spec;
+    s.robots.push_back(testing::Robot("a", 2.0 - d - s.ir.ring_radius_m * std::cos(phi), 1.0, phi - kIrBearingRad[0]));
+    World w(s);
+    controller::SensorFrame f;
+    w.Sense(0, f);
+    double rays[15];
+    for (size_t j = 0; j < ir.ray_offsets_rad().size(); ++j) rays[j] = d / std::cos(phi + ir.ray_offsets_rad()[j]);
+    EXPECT_NEAR(f.ir[0], ir.Mean(rays), 1.0) << phi_deg;
+    if (phi_deg == 0.0) {
+      square_on = f.ir[0];
+    } else {
+      EXPECT_LT(f.ir[0], square_on) << phi_deg;
+    }
+  }
+}
+
 TEST(World, PushingAWallStallsWhileStepsCount) {
   SimSpec spec = testing::PerfectSpec();
   spec.robots.push_back(testing::Robot("a", 1.9, 1.0, 0.0));  // 10 cm from the +x wall
