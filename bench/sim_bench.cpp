@@ -45,7 +45,7 @@ swarm::sim::SimSpec SceneFor(int n) {
     r.id += std::to_string(i);
     const double jx = (cw - 0.08) * (rng.Uniform() - 0.5);
     const double jy = (ch - 0.08) * (rng.Uniform() - 0.5);
-    r.start = {cw * (0.5 + i % cols) + jx, ch * (0.5 + i / cols) + jy, rng.Uniform(-3.14, 3.14)};
+    r.start_pose_W = {cw * (0.5 + i % cols) + jx, ch * (0.5 + i / cols) + jy, rng.Uniform(-3.14, 3.14)};
     spec.robots.push_back(r);
   }
   return spec;

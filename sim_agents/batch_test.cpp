@@ -80,7 +80,7 @@ TEST(Batch, EmitsWhatAgentsAndMocapEmit) {
     const auto& m = mocap[rs.id];
     ASSERT_EQ(m.size(), 3000u);  // 100 Hz, frames 0 .. 2999
     EXPECT_EQ(m.front().frame, 0u);
-    EXPECT_DOUBLE_EQ(m.front().x_m, rs.start.x_m);
+    EXPECT_DOUBLE_EQ(m.front().x_m, rs.start_pose_W.x_m);
     EXPECT_EQ(m.back().t_ns, 2999 * kTickNs);
     const auto& e = events[rs.id];
     ASSERT_GE(e.size(), 2u);

@@ -53,7 +53,7 @@ SimSpec Table43Spec(int robots, uint64_t seed, double duration_s) {
   for (int i = 0; i < robots && i < 5; ++i) {
     RobotSpec r;
     r.id = "epuck-" + std::to_string(i + 1);
-    r.start = {xs[i], ys[i], 0.9 * i};
+    r.start_pose_W = {xs[i], ys[i], 0.9 * i};
     spec.robots.push_back(r);
   }
   return spec;

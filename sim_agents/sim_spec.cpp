@@ -157,8 +157,8 @@ void ValidateRobots(const SimSpec& spec, const Arena& arena) {
       throw std::invalid_argument(f + ".passes_through: a body cannot pass through itself");
     }
     if (rb.body == BodyKind::kReal) continue;
-    const Vec2 p{rb.start.x_m, rb.start.y_m};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(rb.start.yaw_rad)) {
+    const Vec2 p{rb.start_pose_W.x_m, rb.start_pose_W.y_m};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(rb.start_pose_W.yaw_rad)) {
       throw std::invalid_argument(f + ".start: pose must be finite");
     }
     if (!arena.Contains(p)) {
@@ -194,13 +194,13 @@ void ValidateStartClearance(const SimSpec& spec) {
   for (size_t i = 0; i < spec.robots.size(); ++i) {
     const RobotSpec& a = spec.robots[i];
     if (a.body == BodyKind::kReal || a.resumed) continue;
-    const Vec2 pa{a.start.x_m, a.start.y_m};
+    const Vec2 pa{a.start_pose_W.x_m, a.start_pose_W.y_m};
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         auto range = bins.equal_range(key(pa, dx, dy));
         for (auto it = range.first; it != range.second; ++it) {
           const RobotSpec& b = spec.robots[it->second];
-          if (Norm2(pa - Vec2{b.start.x_m, b.start.y_m}) < 4.0 * r * r) {
+          if (Norm2(pa - Vec2{b.start_pose_W.x_m, b.start_pose_W.y_m}) < 4.0 * r * r) {
             throw std::invalid_argument("robots[" + std::to_string(i) + "].start: overlaps robots[" +
                                         std::to_string(it->second) + "] (centres closer than 2 * robot_radius_m)");
           }

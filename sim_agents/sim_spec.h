@@ -61,7 +61,7 @@ enum class BodyKind {
 struct RobotSpec {
   std::string id;             // robot id (Telemetry.robot_id etc.)
   std::string mocap_subject;  // subject of its MocapPose; empty = id
-  wire::Pose2D start;         // start pose, world frame (ignored for kReal)
+  wire::Pose2D start_pose_W;  // start pose in the world (mocap) frame W (ignored for kReal); "start" in messages, as in a spec
   BodyKind body = BodyKind::kSim;
   // A body resumed mid-trial where another robot's body was (a stand-in, or
   // a restarted process's robot): its start may touch walls and other bodies

@@ -43,13 +43,13 @@ TEST(SimSpec, ErrorsNameTheField) {
   s.arena.width_m = 0;
   expect(s, "arena.width_m");
   s = Good();
-  s.robots[1].start.x_m = 0.52;
+  s.robots[1].start_pose_W.x_m = 0.52;
   expect(s, "robots[1].start: overlaps robots[0]");
   s = Good();
-  s.robots[1].start.x_m = 1.49;
+  s.robots[1].start_pose_W.x_m = 1.49;
   expect(s, "robots[1].start: (1.49, 0.5) is closer than robot_radius_m");
   s = Good();
-  s.robots[1].start.x_m = 3;
+  s.robots[1].start_pose_W.x_m = 3;
   expect(s, "robots[1].start: (3, 0.5) is outside");
   s = Good();
   s.robots[1].id = "a";

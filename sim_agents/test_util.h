@@ -27,7 +27,7 @@ inline std::string Id(int i, const char* prefix = "r") {
 inline RobotSpec Robot(const std::string& id, double x, double y, double yaw) {
   RobotSpec r;
   r.id = id;
-  r.start = {x, y, yaw};
+  r.start_pose_W = {x, y, yaw};
   return r;
 }
 

@@ -67,8 +67,8 @@ World::World(const SimSpec& spec)
     r.camera_rng = Rng(StreamSeed(spec.seed, rs.id, kCameraStream));
     r.spike_rng = Rng(StreamSeed(spec.seed, rs.id, kSpikeStream));
     robots_.push_back(r);
-    pos_[i] = {rs.start.x_m, rs.start.y_m};
-    yaw_[i] = WrapToPi(rs.start.yaw_rad);
+    pos_[i] = {rs.start_pose_W.x_m, rs.start_pose_W.y_m};
+    yaw_[i] = WrapToPi(rs.start_pose_W.yaw_rad);
     cos_[i] = std::cos(yaw_[i]);
     sin_[i] = std::sin(yaw_[i]);
     if (rs.body != BodyKind::kReal) {

@@ -88,7 +88,7 @@ sim::SimSpec BuildSimSpec(const TrialSpec& spec, const std::vector<std::string>&
     sim::RobotSpec r;
     r.id = slot.id;
     r.mocap_subject = slot.mocap_subject;
-    r.start = slot.start_pose_W;
+    r.start_pose_W = slot.start_pose_W;
     r.body = sim::BodyKind::kSim;
     out.robots.push_back(r);
   }

@@ -23,7 +23,7 @@ sim::SimSpec MakeSpec(const SimLogOptions& o) {
   for (int k = 0; k < o.robots; ++k) {
     sim::RobotSpec r;
     r.id = "epuck" + std::to_string(k + 1);
-    r.start = {0.2 + 0.22 * (k % cols), 0.2 + 0.2 * (k / cols), 0.7 * k};
+    r.start_pose_W = {0.2 + 0.22 * (k % cols), 0.2 + 0.2 * (k / cols), 0.7 * k};
     spec.robots.push_back(r);
   }
   sim::Validate(spec);

@@ -112,7 +112,7 @@ void PlaceStandIns(const swarm::sim::Handover& handover, swarm::sim::SimSpec* ou
   for (const swarm::sim::StandIn& h : handover.robots) {
     for (auto& r : out->robots) {
       if (r.id != h.robot_id) continue;
-      r.start = h.pose_W;
+      r.start_pose_W = h.pose_W;
       r.mocap_subject = h.mocap_subject;
       r.resumed = true;
       if (h.replaced_subject.empty()) continue;
