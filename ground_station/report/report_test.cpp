@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <string>
 #include <unistd.h>
+#include <utility>
 
 #include "analysis/synthetic_trial.h"
 #include "common/json_test_util.h"
@@ -69,6 +72,45 @@ TEST_F(ReportTest, SummaryJsonHasDesignKeys) {
   EXPECT_DOUBLE_EQ(j.At("coverage.wall_clearance_m").num, 0.03);
   EXPECT_EQ(j.At("robots.epuck1.status").str, "ok");
   EXPECT_EQ(j.At("trial.params.impact_range_m").str, "0.15");
+}
+
+// Table 4-3 as the thesis defines it ("the area size in robot's head / actual
+// size"): here every odometry sample of a robot is a remembered boundary
+// point, and its odometry is 1.5 x the truth, so the extent in its head,
+// rotated into the arena's axes, is 1.5 x its true path's extent.
+TEST_F(ReportTest, SummaryJsonHasTheThesisHeadExtent) {
+  analysis::TrialData data = data_;
+  uint32_t seq = 1'000'000;
+  for (const analysis::OdomSample& o : data_.odom) {
+    analysis::EventSample point;
+    point.robot_id = o.robot_id;
+    point.seq = seq++;
+    point.t_ns = o.t_ns;
+    point.recv_ns = o.recv_ns;
+    point.kind = wire::EventKind::kPointStored;
+    point.obstacle_kind = wire::ObstacleKind::kBoundary;
+    point.point_x_m = o.x_m;
+    point.point_y_m = o.y_m;
+    data.events.push_back(point);
+  }
+  const auto a = analysis::AnalyzeTrial(data, analysis::AnalysisOptions{});
+  const Json j = JsonParser::Parse(SummaryJson(a, trial_));
+  ASSERT_EQ(a.robots.size(), 3u);
+  for (const analysis::RobotResult& r : a.robots) {
+    double x_min = 1e9, x_max = -1e9, y_min = 1e9, y_max = -1e9;
+    for (const analysis::TruthSample& t : data_.truth) {
+      if (t.subject != r.agent.Subject() || t.occluded) continue;
+      x_min = std::min(x_min, t.x_m), x_max = std::max(x_max, t.x_m);
+      y_min = std::min(y_min, t.y_m), y_max = std::max(y_max, t.y_m);
+    }
+    const std::string robot = "robots." + r.agent.robot_id + ".";
+    ASSERT_TRUE(r.alignment.head_extent_ratio_x && r.alignment.head_extent_ratio_y) << robot;
+    EXPECT_NEAR(*r.alignment.head_extent_ratio_x, 1.5 * (x_max - x_min) / 1.5, 0.03) << robot;
+    EXPECT_NEAR(*r.alignment.head_extent_ratio_y, 1.5 * (y_max - y_min) / 1.0, 0.03) << robot;
+    EXPECT_DOUBLE_EQ(j.At(robot + "head_extent_ratio_x").num, *r.alignment.head_extent_ratio_x);
+    EXPECT_DOUBLE_EQ(j.At(robot + "head_extent_ratio_y").num, *r.alignment.head_extent_ratio_y);
+    EXPECT_EQ(j.At(robot + "head_points").num, static_cast<double>(r.alignment.head_points));
+  }
 }
 
 TEST_F(ReportTest, NotEnoughMotionIsNullNotNaN) {
