@@ -25,50 +25,65 @@
 
 namespace swarm::analysis {
 
+// The fields of the three sample records, in their table's column order,
+// each column named like its field: F(type, name, default). The lists make
+// the structs below and LogReader's SELECTs and row reading
+// (ground_station/log/log_reader.cpp); a field added to a list is read from
+// its column, which ground_station/log/schema.sql must have.
+
 // One row of `mocap`: a ground-truth pose of one subject (a robot's markers).
-struct TruthSample {
-  std::string subject;  // mocap subject name (agents.mocap_subject)
-  uint64_t frame = 0;   // mocap frame number
-  int64_t t_ns = 0;     // mocap clock
-  int64_t recv_ns = 0;  // recorder clock
-  double x_m = 0.0;     // mocap frame
-  double y_m = 0.0;
-  double z_m = 0.0;
-  double yaw_rad = 0.0;   // heading about +z, mocap frame, CCW from +x
-  bool occluded = false;  // true: pose fields are not valid; the sample is skipped
-};
+#define SWARM_RECORD_FIELDS_TruthSample(F)                                                      \
+  F(std::string, subject, {})  /* mocap subject name (agents.mocap_subject) */                  \
+  F(uint64_t, frame, 0)        /* mocap frame number */                                         \
+  F(int64_t, t_ns, 0)          /* mocap clock */                                                \
+  F(int64_t, recv_ns, 0)       /* recorder clock */                                             \
+  F(double, x_m, 0.0)          /* mocap frame */                                                \
+  F(double, y_m, 0.0)                                                                           \
+  F(double, z_m, 0.0)                                                                           \
+  F(double, yaw_rad, 0.0)      /* heading about +z, mocap frame, CCW from +x */                 \
+  F(bool, occluded, false)     /* true: pose fields are not valid; the sample is skipped */
 
 // One row of `telemetry`: the robot's dead-reckoned pose (what it believes).
-struct OdomSample {
-  std::string robot_id;
-  uint32_t seq = 0;
-  int64_t t_ns = 0;     // robot clock, ns since START
-  int64_t recv_ns = 0;  // recorder clock
-  double x_m = 0.0;     // robot's odom frame
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
-  wire::FsmState fsm_state = wire::FsmState::kStopped;
-  double odom_distance_m = 0.0;  // distance the robot believes it travelled since START
-};
+#define SWARM_RECORD_FIELDS_OdomSample(F)                                                       \
+  F(std::string, robot_id, {})                                                                  \
+  F(uint32_t, seq, 0)                                                                           \
+  F(int64_t, t_ns, 0)          /* robot clock, ns since START */                                \
+  F(int64_t, recv_ns, 0)       /* recorder clock */                                             \
+  F(double, x_m, 0.0)          /* robot's odom frame */                                         \
+  F(double, y_m, 0.0)                                                                           \
+  F(double, yaw_rad, 0.0)                                                                       \
+  F(wire::FsmState, fsm_state, wire::FsmState::kStopped)                                        \
+  F(double, odom_distance_m, 0.0) /* distance the robot believes it travelled since START */
 
 // One row of `events`: a controller event (RobotEvent), robot's clock and frame.
-struct EventSample {
-  std::string robot_id;
-  uint32_t seq = 0;
-  int64_t t_ns = 0;     // robot clock, ns since START
-  int64_t recv_ns = 0;  // recorder clock
-  wire::EventKind kind = wire::EventKind::kObstacleConfirmed;
-  double x_m = 0.0;  // robot's dead-reckoned pose at the event, odom frame
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
-  double point_x_m = 0.0;  // collision point, odom frame (point events)
-  double point_y_m = 0.0;
-  wire::ObstacleKind obstacle_kind = wire::ObstacleKind::kUnknown;  // decided kind
-  wire::CameraClass camera_class = wire::CameraClass::kNone;        // raw camera answer
-  int16_t sensor = -1;
-  double angle_rad = 0.0;
-  std::string detail;
+#define SWARM_RECORD_FIELDS_EventSample(F)                                                      \
+  F(std::string, robot_id, {})                                                                  \
+  F(uint32_t, seq, 0)                                                                           \
+  F(int64_t, t_ns, 0)          /* robot clock, ns since START */                                \
+  F(int64_t, recv_ns, 0)       /* recorder clock */                                             \
+  F(wire::EventKind, kind, wire::EventKind::kObstacleConfirmed)                                 \
+  F(double, x_m, 0.0)          /* robot's dead-reckoned pose at the event, odom frame */        \
+  F(double, y_m, 0.0)                                                                           \
+  F(double, yaw_rad, 0.0)                                                                       \
+  F(double, point_x_m, 0.0)    /* collision point, odom frame (point events) */                 \
+  F(double, point_y_m, 0.0)                                                                     \
+  F(wire::ObstacleKind, obstacle_kind, wire::ObstacleKind::kUnknown) /* decided kind */         \
+  F(wire::CameraClass, camera_class, wire::CameraClass::kNone)       /* raw camera answer */    \
+  F(int16_t, sensor, -1)                                                                        \
+  F(double, angle_rad, 0.0)                                                                     \
+  F(std::string, detail, {})
+
+#define SWARM_RECORD_MEMBER(type, name, init) type name = init;
+struct TruthSample {
+  SWARM_RECORD_FIELDS_TruthSample(SWARM_RECORD_MEMBER)
 };
+struct OdomSample {
+  SWARM_RECORD_FIELDS_OdomSample(SWARM_RECORD_MEMBER)
+};
+struct EventSample {
+  SWARM_RECORD_FIELDS_EventSample(SWARM_RECORD_MEMBER)
+};
+#undef SWARM_RECORD_MEMBER
 
 // One row of `agents`: who took part.
 struct AgentInfo {

@@ -10,13 +10,13 @@ namespace swarm::log {
 
 namespace {
 
-// The columns each Read*Since row reads, after `id` (TruthRow, OdomRow, EventRow).
-const char* const kTruthSelect = "SELECT id,subject,frame,t_ns,recv_ns,x_m,y_m,z_m,yaw_rad,occluded FROM mocap ";
-const char* const kOdomSelect =
-    "SELECT id,robot_id,seq,t_ns,recv_ns,x_m,y_m,yaw_rad,fsm_state,odom_distance_m FROM telemetry ";
-const char* const kEventSelect =
-    "SELECT id,robot_id,seq,t_ns,recv_ns,kind,x_m,y_m,yaw_rad,point_x_m,point_y_m,obstacle_kind,camera_class,"
-    "sensor,angle_rad,detail FROM events ";
+// The columns each Read*Since row reads: `id`, then the record's fields
+// (analysis/samples.h), each from the column of its name.
+#define SWARM_COLUMN(type, name, init) "," #name
+const char* const kTruthSelect = "SELECT id" SWARM_RECORD_FIELDS_TruthSample(SWARM_COLUMN) " FROM mocap ";
+const char* const kOdomSelect = "SELECT id" SWARM_RECORD_FIELDS_OdomSample(SWARM_COLUMN) " FROM telemetry ";
+const char* const kEventSelect = "SELECT id" SWARM_RECORD_FIELDS_EventSample(SWARM_COLUMN) " FROM events ";
+#undef SWARM_COLUMN
 
 const char* const kTables[] = {"trial",  "arena",    "trial_params", "agents",    "status",  "telemetry",
                                "mocap",  "events",   "commands",     "coverage",  "alignment", "metrics",
@@ -156,32 +156,21 @@ void Read(Statement& q, int i, wire::EventKind& v) { spec::ParseEventKind(q.Colu
 void Read(Statement& q, int i, wire::ObstacleKind& v) { spec::ParseObstacleKind(q.ColumnText(i), &v); }
 void Read(Statement& q, int i, wire::CameraClass& v) { spec::ParseCameraClass(q.ColumnText(i), &v); }
 
-// Columns 1, 2, ... (0 is the id) into `fields`, in order.
-template <typename... Fields>
-void ReadColumns(Statement& q, Fields&... fields) {
-  int i = 0;
-  (Read(q, ++i, fields), ...);
-}
-
-// The rows of kTruthSelect, kOdomSelect and kEventSelect, column for column.
-analysis::TruthSample TruthRow(Statement& q) {
-  analysis::TruthSample s;
-  ReadColumns(q, s.subject, s.frame, s.t_ns, s.recv_ns, s.x_m, s.y_m, s.z_m, s.yaw_rad, s.occluded);
-  return s;
-}
-
-analysis::OdomSample OdomRow(Statement& q) {
-  analysis::OdomSample s;
-  ReadColumns(q, s.robot_id, s.seq, s.t_ns, s.recv_ns, s.x_m, s.y_m, s.yaw_rad, s.fsm_state, s.odom_distance_m);
-  return s;
-}
-
-analysis::EventSample EventRow(Statement& q) {
-  analysis::EventSample s;
-  ReadColumns(q, s.robot_id, s.seq, s.t_ns, s.recv_ns, s.kind, s.x_m, s.y_m, s.yaw_rad, s.point_x_m, s.point_y_m,
-              s.obstacle_kind, s.camera_class, s.sensor, s.angle_rad, s.detail);
-  return s;
-}
+// The rows of kTruthSelect, kOdomSelect and kEventSelect: columns 1, 2, ...
+// (0 is the id) into the record's fields, in order.
+#define SWARM_READ_COLUMN(type, name, init) Read(q, ++i, s.name);
+#define SWARM_RECORD_ROW(Record)                 \
+  analysis::Record Record##Row(Statement& q) {   \
+    analysis::Record s;                          \
+    int i = 0;                                   \
+    SWARM_RECORD_FIELDS_##Record(SWARM_READ_COLUMN) \
+    return s;                                    \
+  }
+SWARM_RECORD_ROW(TruthSample)
+SWARM_RECORD_ROW(OdomSample)
+SWARM_RECORD_ROW(EventSample)
+#undef SWARM_RECORD_ROW
+#undef SWARM_READ_COLUMN
 
 }  // namespace
 
@@ -205,15 +194,15 @@ Page<T> PageOf(Statement& q, T (*row)(Statement&), int64_t after_id, int64_t lim
 }  // namespace
 
 Page<analysis::TruthSample> LogReader::TruthSince(int64_t after_id, int64_t limit) {
-  return PageOf(truth_, TruthRow, after_id, limit);
+  return PageOf(truth_, TruthSampleRow, after_id, limit);
 }
 
 Page<analysis::OdomSample> LogReader::OdomSince(int64_t after_id, int64_t limit) {
-  return PageOf(odom_, OdomRow, after_id, limit);
+  return PageOf(odom_, OdomSampleRow, after_id, limit);
 }
 
 Page<analysis::EventSample> LogReader::EventsSince(int64_t after_id, int64_t limit) {
-  return PageOf(events_, EventRow, after_id, limit);
+  return PageOf(events_, EventSampleRow, after_id, limit);
 }
 
 std::vector<CoveragePoint> LogReader::Coverage(const std::string& source) {
@@ -269,14 +258,14 @@ RobotHistory LogReader::ReadRobotHistory(const std::string& robot_id, const std:
   InOneSnapshot(db_, [&] {
     Statement e = db_.Prepare(std::string(kEventSelect) + "WHERE robot_id=? ORDER BY id");
     e.BindText(1, robot_id);
-    while (e.Step()) h.events.push_back(EventRow(e));
+    while (e.Step()) h.events.push_back(EventSampleRow(e));
     Statement o = db_.Prepare(std::string(kOdomSelect) + "WHERE robot_id=? ORDER BY t_ns DESC, id DESC LIMIT 1");
     o.BindText(1, robot_id);
-    if (o.Step()) h.last_odom = OdomRow(o);
+    if (o.Step()) h.last_odom = OdomSampleRow(o);
     Statement t =
         db_.Prepare(std::string(kTruthSelect) + "WHERE subject=? AND occluded=0 ORDER BY t_ns DESC, id DESC LIMIT 1");
     t.BindText(1, subject);
-    if (t.Step()) h.last_truth = TruthRow(t);
+    if (t.Step()) h.last_truth = TruthSampleRow(t);
   });
   return h;
 }
