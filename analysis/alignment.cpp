@@ -106,76 +106,32 @@ std::optional<double> WindowedScale(const Eigen::Matrix2Xd& P, const Eigen::Matr
   return 0.5 * (upper + *std::max_element(scales.begin(), scales.begin() + static_cast<std::ptrdiff_t>(mid)));
 }
 
-}  // namespace
-
-RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, const PoseTrack& truth,
-                          const AlignmentOptions& options) {
-  options.Validate();
-  RobotAlignment out;
-  out.robot_id = robot_id;
-  out.odom_samples = odom.poses().size();
-  out.truth_samples = truth.poses().size();
-  if (odom.empty()) {
-    out.status = AlignmentStatus::kNoOdometry;
-    out.detail = "no telemetry from this robot";
-    return out;
-  }
-  if (truth.empty()) {
-    out.status = AlignmentStatus::kNoTruth;
-    out.detail = "no valid mocap pose of this robot's subject";
-    return out;
-  }
-
-  // Association.
-  const auto max_gap_ns = static_cast<int64_t>(options.max_gap_s * 1e9);
+// Odometry samples paired with the truth interpolated at their times (no
+// more than max_gap_s from a truth sample), in odometry order.
+struct Pairs {
   std::vector<TimedPose> truth_at, odom_at;
-  truth_at.reserve(odom.poses().size());
-  odom_at.reserve(odom.poses().size());
+};
+
+Pairs Associate(const PoseTrack& odom, const PoseTrack& truth, const AlignmentOptions& options) {
+  const auto max_gap_ns = static_cast<int64_t>(options.max_gap_s * 1e9);
+  Pairs pairs;
+  pairs.truth_at.reserve(odom.poses().size());
+  pairs.odom_at.reserve(odom.poses().size());
   for (const TimedPose& o : odom.poses()) {
     if (auto p = truth.At(o.t_ns, max_gap_ns)) {
-      truth_at.push_back(*p);
-      odom_at.push_back(o);
+      pairs.truth_at.push_back(*p);
+      pairs.odom_at.push_back(o);
     }
   }
-  out.pairs = truth_at.size();
-  if (out.pairs < options.min_pairs) {
-    out.status = AlignmentStatus::kTooFewPairs;
-    out.detail = std::to_string(out.pairs) + " odometry samples have truth within " +
-                 std::to_string(options.max_gap_s) + " s, need " + std::to_string(options.min_pairs);
-    return out;
-  }
+  return pairs;
+}
 
-  const auto n = static_cast<Eigen::Index>(out.pairs);
-  Eigen::Matrix2Xd P(2, n), O(2, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const size_t k = static_cast<size_t>(i);
-    P.col(i) << truth_at[k].x_m, truth_at[k].y_m;
-    O.col(i) << odom_at[k].x_m, odom_at[k].y_m;
-  }
-
-  if (std::string problem = MotionProblem(P, options.min_extent_m); !problem.empty()) {
-    out.status = AlignmentStatus::kNotEnoughMotion;
-    out.detail = std::move(problem);
-    return out;
-  }
-
-  const Eigen::Matrix3d T_se2 = Eigen::umeyama(P, O, false);
-  const Eigen::Matrix3d T_sim2 = Eigen::umeyama(P, O, true);
-  if (!Finite(T_se2) || !Finite(T_sim2)) {
-    out.status = AlignmentStatus::kNotEnoughMotion;
-    out.detail = "not enough motion: the fit is not defined";
-    return out;
-  }
-  out.status = AlignmentStatus::kOk;
-  out.se2 = FromMatrix(T_se2);
-  out.sim2 = FromMatrix(T_sim2);
-  out.se2.scale = 1.0;
-  out.scale_whole = out.sim2.scale;
-  std::vector<double> t_s(out.pairs);
-  for (size_t k = 0; k < out.pairs; ++k) t_s[k] = 1e-9 * static_cast<double>(odom_at[k].t_ns);
-  // A trial too short (or too still) for one window is one window: the whole fit.
-  out.scale = WindowedScale(P, O, t_s, options, out.scale_windows).value_or(out.sim2.scale);
-
+// The figures of the fitted transforms (odom ~= T * truth): ATE, the
+// extents along the arena's axes and their ratios, path lengths, and every
+// pair with the odometry mapped back into the mocap frame.
+void AddFitFigures(const Eigen::Matrix2Xd& P, const Eigen::Matrix2Xd& O, const Eigen::Matrix3d& T_se2,
+                   const Eigen::Matrix3d& T_sim2, const std::vector<double>& t_s, const AlignmentOptions& options,
+                   RobotAlignment& out) {
   const Eigen::Matrix2d R = T_se2.topLeftCorner<2, 2>();
   const Eigen::Vector2d t = T_se2.topRightCorner<2, 1>();
   const Eigen::Matrix2d sR = T_sim2.topLeftCorner<2, 2>();
@@ -196,23 +152,8 @@ RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, co
   out.truth_path_m = PathLength(P);
   out.odom_path_m = PathLength(O);
 
-  // Start-anchored error: replay the truth from the first pair in the odom
-  // frame (rotation by the heading difference of the first pair).
-  const double dyaw = odom_at[0].yaw_rad - truth_at[0].yaw_rad;
-  const Eigen::Matrix2d R0 = Eigen::Rotation2Dd(dyaw).toRotationMatrix();
-  double sum_ed = 0.0, sum_dd = 0.0, d = 0.0, e = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (i > 0) d += (P.col(i) - P.col(i - 1)).norm();
-    const Eigen::Vector2d predicted = O.col(0) + R0 * (P.col(i) - P.col(0));
-    e = (O.col(i) - predicted).norm();
-    sum_ed += e * d;
-    sum_dd += d * d;
-  }
-  out.final_error_m = e;
-  if (sum_dd > 0.0 && d >= options.min_extent_m) out.drift_per_m = sum_ed / sum_dd;
-
   out.aligned.resize(out.pairs);
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < P.cols(); ++i) {
     AlignedPair& a = out.aligned[static_cast<size_t>(i)];
     a.t_s = t_s[static_cast<size_t>(i)];
     a.truth_x_m = P(0, i);
@@ -224,6 +165,85 @@ RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, co
     a.sim2_x_m = O_sim2_in_arena(0, i);
     a.sim2_y_m = O_sim2_in_arena(1, i);
   }
+}
+
+// Start-anchored error: replay the truth from the first pair in the odom
+// frame (rotation by the heading difference dyaw of the first pair); the
+// final error and the drift per metre travelled.
+void AddStartAnchoredDrift(const Eigen::Matrix2Xd& P, const Eigen::Matrix2Xd& O, double dyaw,
+                           const AlignmentOptions& options, RobotAlignment& out) {
+  const Eigen::Matrix2d R0 = Eigen::Rotation2Dd(dyaw).toRotationMatrix();
+  double sum_ed = 0.0, sum_dd = 0.0, d = 0.0, e = 0.0;
+  for (Eigen::Index i = 0; i < P.cols(); ++i) {
+    if (i > 0) d += (P.col(i) - P.col(i - 1)).norm();
+    const Eigen::Vector2d predicted = O.col(0) + R0 * (P.col(i) - P.col(0));
+    e = (O.col(i) - predicted).norm();
+    sum_ed += e * d;
+    sum_dd += d * d;
+  }
+  out.final_error_m = e;
+  if (sum_dd > 0.0 && d >= options.min_extent_m) out.drift_per_m = sum_ed / sum_dd;
+}
+
+}  // namespace
+
+RobotAlignment AlignRobot(const std::string& robot_id, const PoseTrack& odom, const PoseTrack& truth,
+                          const AlignmentOptions& options) {
+  options.Validate();
+  RobotAlignment out;
+  out.robot_id = robot_id;
+  out.odom_samples = odom.poses().size();
+  out.truth_samples = truth.poses().size();
+  if (odom.empty()) {
+    out.status = AlignmentStatus::kNoOdometry;
+    out.detail = "no telemetry from this robot";
+    return out;
+  }
+  if (truth.empty()) {
+    out.status = AlignmentStatus::kNoTruth;
+    out.detail = "no valid mocap pose of this robot's subject";
+    return out;
+  }
+  const Pairs pairs = Associate(odom, truth, options);
+  out.pairs = pairs.truth_at.size();
+  if (out.pairs < options.min_pairs) {
+    out.status = AlignmentStatus::kTooFewPairs;
+    out.detail = std::to_string(out.pairs) + " odometry samples have truth within " +
+                 std::to_string(options.max_gap_s) + " s, need " + std::to_string(options.min_pairs);
+    return out;
+  }
+
+  const auto n = static_cast<Eigen::Index>(out.pairs);
+  Eigen::Matrix2Xd P(2, n), O(2, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    P.col(i) << pairs.truth_at[k].x_m, pairs.truth_at[k].y_m;
+    O.col(i) << pairs.odom_at[k].x_m, pairs.odom_at[k].y_m;
+  }
+  if (std::string problem = MotionProblem(P, options.min_extent_m); !problem.empty()) {
+    out.status = AlignmentStatus::kNotEnoughMotion;
+    out.detail = std::move(problem);
+    return out;
+  }
+
+  const Eigen::Matrix3d T_se2 = Eigen::umeyama(P, O, false);
+  const Eigen::Matrix3d T_sim2 = Eigen::umeyama(P, O, true);
+  if (!Finite(T_se2) || !Finite(T_sim2)) {
+    out.status = AlignmentStatus::kNotEnoughMotion;
+    out.detail = "not enough motion: the fit is not defined";
+    return out;
+  }
+  out.status = AlignmentStatus::kOk;
+  out.se2 = FromMatrix(T_se2);
+  out.sim2 = FromMatrix(T_sim2);
+  out.se2.scale = 1.0;
+  out.scale_whole = out.sim2.scale;
+  std::vector<double> t_s(out.pairs);
+  for (size_t k = 0; k < out.pairs; ++k) t_s[k] = 1e-9 * static_cast<double>(pairs.odom_at[k].t_ns);
+  // A trial too short (or too still) for one window is one window: the whole fit.
+  out.scale = WindowedScale(P, O, t_s, options, out.scale_windows).value_or(out.sim2.scale);
+  AddFitFigures(P, O, T_se2, T_sim2, t_s, options, out);
+  AddStartAnchoredDrift(P, O, pairs.odom_at[0].yaw_rad - pairs.truth_at[0].yaw_rad, options, out);
   return out;
 }
 
