@@ -233,16 +233,8 @@ int Report(ReportArgs& a) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"swarm-gs: the swarm harness ground station (trials, recording, reports)"};
-  app.require_subcommand(1);
-  app.footer(
-      "Exit codes: 0 ok, 1 runtime error, 2 usage, 3 invalid spec, 4 agents refused (real slot missing,\n"
-      "id claimed twice, agent FAULT), 5 sim_agents failed, 130 interrupted (trial still stopped and reported).");
-
-  RunArgs run;
+// The subcommands with their options; main() dispatches to them.
+CLI::App* AddRunCommand(CLI::App& app, RunArgs& run) {
   CLI::App* run_cmd = app.add_subcommand("run", "Run a whole trial from a spec: agents, sim stand-ins, record, report");
   run_cmd->add_option("SPEC", run.spec_path, "trial spec YAML (schema: ground_station/README.md)")
       ->required()
@@ -255,16 +247,20 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-figures", run.no_figures, "report without PNG figures");
   run_cmd->add_flag("--check", run.check, "only validate the spec and exit");
   dashboard::AddRunDashboardOptions(*run_cmd, run.dashboard);
+  return run_cmd;
+}
 
-  AgentsArgs agents;
+CLI::App* AddAgentsCommand(CLI::App& app, AgentsArgs& agents) {
   CLI::App* agents_cmd = app.add_subcommand("agents", "List the agents on the wire: id, kind, vendor, state, last seen");
   common::AddDdsCliOptions(*agents_cmd, agents.dds);
   agents_cmd->add_option("--wait", agents.wait_s, "seconds to listen before printing (refresh period with --watch)")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
   agents_cmd->add_flag("--watch", agents.watch, "keep printing until Ctrl-C");
+  return agents_cmd;
+}
 
-  EchoArgs echo;
+CLI::App* AddEchoCommand(CLI::App& app, EchoArgs& echo) {
   CLI::App* echo_cmd = app.add_subcommand("echo", "Print the samples of one topic as JSON lines");
   echo_cmd->add_option("TOPIC", echo.topic, "swarm/trial, swarm/status, swarm/telemetry, swarm/events, mocap/pose, sim/virtual_ir")
       ->required();
@@ -272,8 +268,10 @@ int main(int argc, char** argv) {
   echo_cmd->add_option("-n,--count", echo.count, "exit after N samples (exit 1 if fewer arrive before --timeout)")
       ->check(CLI::NonNegativeNumber);
   echo_cmd->add_option("--timeout", echo.timeout_s, "exit after S seconds (0 = until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  return echo_cmd;
+}
 
-  cli::RecordArgs record;
+CLI::App* AddRecordCommand(CLI::App& app, cli::RecordArgs& record) {
   CLI::App* record_cmd = app.add_subcommand("record", "Record every topic of a trial started elsewhere into a log");
   common::AddDdsCliOptions(*record_cmd, record.dds);
   record_cmd->add_option("-o,--out", record.out, "log file (default runs/record-<UTC time>/log.db)");
@@ -285,14 +283,37 @@ int main(int argc, char** argv) {
                        "continue the log -o (same trial; events it already has are not written again)");
   record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (0 = no limit)")->check(CLI::NonNegativeNumber);
   record_cmd->add_flag("!--no-stop", record.until_stop, "keep recording after the trial's STOP (until Ctrl-C)");
+  return record_cmd;
+}
 
-  ReportArgs rep;
+CLI::App* AddReportCommand(CLI::App& app, ReportArgs& rep) {
   CLI::App* report_cmd = app.add_subcommand("report", "Analyse a log and write its report (works on a growing log)");
   report_cmd->add_option("LOG", rep.log_path, "trial log (log.db)")->required()->check(CLI::ExistingFile);
   report_cmd->add_option("-o,--out", rep.out, "report directory (default: the log's directory)");
   report_cmd->add_flag("--no-figures", rep.no_figures, "skip the PNG figures");
   common::AddLogLevelOption(*report_cmd, rep.log_level);
+  return report_cmd;
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-gs: the swarm harness ground station (trials, recording, reports)"};
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 ok, 1 runtime error, 2 usage, 3 invalid spec, 4 agents refused (real slot missing,\n"
+      "id claimed twice, agent FAULT), 5 sim_agents failed, 130 interrupted (trial still stopped and reported).");
+
+  RunArgs run;
+  AgentsArgs agents;
+  EchoArgs echo;
+  cli::RecordArgs record;
+  ReportArgs rep;
+  CLI::App* run_cmd = AddRunCommand(app, run);
+  CLI::App* agents_cmd = AddAgentsCommand(app, agents);
+  CLI::App* echo_cmd = AddEchoCommand(app, echo);
+  CLI::App* record_cmd = AddRecordCommand(app, record);
+  CLI::App* report_cmd = AddReportCommand(app, rep);
   const auto sweep_cmd = sweep::AddSweepCommand(app);  // experiments (ground_station/sweep)
   const auto dashboard_cmd = dashboard::AddDashboardCommand(app);  // ground_station/dashboard
   const auto export_cmd = exporter::AddExportCommand(app);          // ground_station/export (MCAP)
