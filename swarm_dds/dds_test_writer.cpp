@@ -26,6 +26,8 @@
 
 #include "swarm_dds/dds_test_util.h"
 
+// Longer than ~80 lines on purpose: the flags and the three roles (writer,
+// reader, burst) of this test helper read top to bottom in one place.
 int main(int argc, char** argv) {
   swarm::dds::ParticipantOptions options;
   std::string robot_id = "writer";

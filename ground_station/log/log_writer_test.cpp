@@ -127,6 +127,8 @@ TEST(LogWriter, ReopeningAnExistingLogKeepsItsRows) {
   EXPECT_EQ(reader.Count("telemetry"), 2);
 }
 
+// Every table in one test, on purpose: the rows go into one log together, as a
+// trial writes them, and each is read back beside the others (~100 lines).
 TEST(LogWriter, RoundTripsEveryTopic) {
   TempLog tmp("roundtrip");
   const spec::TrialSpec spec = spec::LoadTrialSpec(std::string(SWARM_SOURCE_DIR) + "/experiments/demo.yaml");

@@ -156,6 +156,8 @@ std::vector<controller::MemoryPoint> MemoryOfDetail(const std::string& detail) {
 
 const char* const kRobotAHasMemory = "SELECT COALESCE(MAX(memory_size),0) FROM telemetry WHERE robot_id='a'";
 
+// One scenario end to end (~85 lines): start, kill, hand-over and the checks
+// on the log, each step on the state the one before left.
 void ExpectReplaced(const std::string& vendor, int domain) {
   LostRobotRun run("replace_" + vendor, Spec(vendor, domain, "replace", kTwoReal, 25.0));
   run.StartArena("a,b");
