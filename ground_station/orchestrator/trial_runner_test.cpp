@@ -229,30 +229,30 @@ TEST(TrialRunner, AutoSlotTakesALiveAgentAndSimulatesTheRest) {
   EXPECT_NE(Slurp(fs::path(r.run_dir) / "spec.yaml").find("r2"), std::string::npos);
 }
 
-TEST(TrialRunner, TwoAgentsClaimingOneIdAreRefused) {
-  TrialFixture run("duplicate", SpecText("fastdds", 84, "  - {id: r1, mode: auto}\n", "{duration_s: 10}", 10.0));
-  auto a = run.Agent({"--robots", "r1", "--kind", "real", "--host", "epuck-a"});
-  auto b = run.Agent({"--robots", "r1", "--kind", "real", "--host", "epuck-b"});
+// Two agents claiming r1, from hosts host_a and host_b: the trial is refused
+// naming the id; returns the refusal's message.
+std::string RefusedDuplicateClaim(const std::string& name, int domain, const std::string& host_a,
+                                  const std::string& host_b) {
+  TrialFixture run(name, SpecText("fastdds", domain, "  - {id: r1, mode: auto}\n", "{duration_s: 10}", 10.0));
+  auto a = run.Agent({"--robots", "r1", "--kind", "real", "--host", host_a});
+  auto b = run.Agent({"--robots", "r1", "--kind", "real", "--host", host_b});
   // Both agents up before the ground station looks (process start-up is
   // slow on a loaded machine); the runner also listens 1 s past the claim.
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const RunResult r = run.Go();
   EXPECT_EQ(r.exit_code, kExitAgents);
   EXPECT_NE(r.message.find("two agents claim robot id 'r1'"), std::string::npos) << r.message;
+  return r.message;
 }
+
+TEST(TrialRunner, TwoAgentsClaimingOneIdAreRefused) { RefusedDuplicateClaim("duplicate", 84, "epuck-a", "epuck-b"); }
 
 // Two processes that say the same about themselves (one host name, kind and
 // vendor: two copies started by mistake, or two containers) differ in their
 // instance id, and are refused too.
 TEST(TrialRunner, TwoProcessesOnOneHostClaimingOneIdAreRefused) {
-  TrialFixture run("duplicate_host", SpecText("fastdds", 121, "  - {id: r1, mode: auto}\n", "{duration_s: 10}", 10.0));
-  auto a = run.Agent({"--robots", "r1", "--kind", "real", "--host", "epuck-a"});
-  auto b = run.Agent({"--robots", "r1", "--kind", "real", "--host", "epuck-a"});
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  const RunResult r = run.Go();
-  EXPECT_EQ(r.exit_code, kExitAgents);
-  EXPECT_NE(r.message.find("two agents claim robot id 'r1'"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("instance"), std::string::npos) << r.message;
+  const std::string message = RefusedDuplicateClaim("duplicate_host", 121, "epuck-a", "epuck-a");
+  EXPECT_NE(message.find("instance"), std::string::npos) << message;
 }
 
 TEST(TrialRunner, LostAgentIsLoggedAndCtrlCStopsAndReports) {
