@@ -197,9 +197,7 @@ TEST_P(AgentEndToEnd, StartTelemetryEventsStop) {
   }
 
   // SIGTERM: clean exit.
-  kill(agent, SIGTERM);
-  EXPECT_EQ(WaitExit(agent, 10s), 0);
-  reaper.pid = -1;
+  EXPECT_EQ(reaper.Terminate(10s), 0);
 }
 
 // SIGINT during a trial: motors stopped, trial_stop "signal", FINISHED, exit 0.
@@ -274,9 +272,7 @@ TEST(AgentProcess, PipuckBodyAgainstTheFakeEndpointRunsAndStops) {
   }
   ASSERT_TRUE(station.trial.Write(TestStation::Command("pp", wire::TrialAction::kStop, 2, {"pipuck-5"})));
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kFinished); }, 10s));
-  kill(agent, SIGTERM);
-  EXPECT_EQ(WaitExit(agent, 10s), 0);
-  reaper.pid = -1;
+  EXPECT_EQ(reaper.Terminate(10s), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, AgentEndToEnd,

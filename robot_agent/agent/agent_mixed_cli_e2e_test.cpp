@@ -224,9 +224,7 @@ TEST_P(MixedTrialEndToEnd, TelemetryIrIsHardwarePlusOwnVirtualIr) {
   stop.seq = 2;
   ASSERT_TRUE(station.trial.Write(stop));
   ASSERT_TRUE(o.WaitFor([&] { return o.LastState(wire::AgentState::kFinished); }, 10s));
-  kill(agent, SIGTERM);
-  EXPECT_EQ(WaitExit(agent, 10s), 0);
-  reaper.pid = -1;
+  EXPECT_EQ(reaper.Terminate(10s), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, MixedTrialEndToEnd,

@@ -49,13 +49,6 @@ dds::ReaderCallbacks<T> Collect(Observer& o, std::vector<T> Observer::*field) {
   return cb;
 }
 
-// Kills and reaps `pid` on scope exit if it is still running (an assertion
-// that returns early must not leave the agent process behind).
-struct Reaper {
-  pid_t pid;
-  ~Reaper() { common::KillChild(pid); }
-};
-
 // Starts args[0] with args; stdout and stderr go to output_file if given.
 // Returns the pid, or -1.
 inline pid_t Spawn(const std::vector<std::string>& args, const std::string& output_file = "") {
@@ -71,6 +64,20 @@ inline int WaitExit(pid_t pid, std::chrono::milliseconds timeout) {
   const common::ChildExit exit = common::WaitChild(pid, timeout);
   return exit.timed_out ? -1 : exit.ShellCode();
 }
+
+// Kills and reaps `pid` on scope exit if it is still running (an assertion
+// that returns early must not leave the agent process behind).
+struct Reaper {
+  pid_t pid;
+  ~Reaper() { common::KillChild(pid); }
+  // SIGTERM, then WaitExit within `timeout`; the process is reaped after.
+  int Terminate(std::chrono::milliseconds timeout) {
+    ::kill(pid, SIGTERM);
+    const int code = WaitExit(pid, timeout);
+    pid = -1;
+    return code;
+  }
+};
 
 // One vendor pairing of a cross-vendor test, on its own DDS domain.
 struct Pairing {
