@@ -231,6 +231,32 @@ TEST(World, PushingARobotStallsAndDoesNotMoveIt) {
   EXPECT_NEAR(w.pose(0).y_m, 1.0, 1e-12);
 }
 
+// The capture latency (the thesis's blocking capture over SPI): the answer
+// arrives camera.latency_s after the request, in whole ticks.
+TEST(World, CameraAnswersAfterItsLatency) {
+  auto ticks_to_answer = [](double latency_s) {
+    SimSpec spec = testing::PerfectSpec();
+    spec.camera.latency_s = latency_s;
+    spec.robots.push_back(testing::Robot("a", 1.95, 0.3, 0.0));  // faces the wall 1.5 cm away
+    World w(spec);
+    std::vector<WheelCommand> cmd(1);
+    cmd[0].camera_request = true;
+    w.Step(cmd);
+    cmd[0].camera_request = false;
+    controller::SensorFrame f;
+    for (int t = 1; t <= 200; ++t) {
+      w.Sense(0, f);
+      if (f.camera != wire::CameraClass::kNone) return t;
+      w.Step(cmd);
+    }
+    return -1;
+  };
+  const int at_100ms = ticks_to_answer(0.1);
+  ASSERT_GT(at_100ms, 0);
+  EXPECT_EQ(ticks_to_answer(0.4), at_100ms + 30);
+  EXPECT_EQ(ticks_to_answer(0.0), ticks_to_answer(0.01)) << "at least one tick";
+}
+
 TEST(World, CameraSeesRobotBoundaryOrNeither) {
   SimSpec spec = testing::PerfectSpec();
   spec.camera.lux = 1e9;  // no misrecognition
