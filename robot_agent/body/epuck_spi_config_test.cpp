@@ -55,24 +55,19 @@ camera: {enabled: false, device: /dev/video1}
 
 TEST(EpuckSpiConfig, ErrorsNameFileLineAndKey) {
   std::string e = ErrorOf("spi:\n  device: /dev/x\nmotion:\n  axle_m: -0.05\n");
-  EXPECT_NE(e.find("robot.yaml:4"), std::string::npos) << e;
-  EXPECT_NE(e.find("motion.axle_m"), std::string::npos) << e;
+  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:4", "motion.axle_m"}), "") << e;
 
   e = ErrorOf("motion:\n  forward_speed_ms: 0.1\n");  // typo: missing underscore
-  EXPECT_NE(e.find("robot.yaml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("motion.forward_speed_ms"), std::string::npos) << e;
-  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:2", "motion.forward_speed_ms", "unknown key"}), "") << e;
 
   e = ErrorOf("motion:\n  max_command_steps_s: fast\n");
-  EXPECT_NE(e.find("robot.yaml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("'fast'"), std::string::npos) << e;
+  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:2", "'fast'"}), "") << e;
 
   e = ErrorOf("motion:\n  max_command_steps_s: 1500\n");
   EXPECT_NE(e.find("max_command_steps_s"), std::string::npos) << e;
 
   e = ErrorOf("spi:\n  mode: 5\n");
-  EXPECT_NE(e.find("robot.yaml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("spi.mode"), std::string::npos) << e;
+  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:2", "spi.mode"}), "") << e;
 
   e = ErrorOf("spi: [1, 2]\n");
   EXPECT_NE(e.find("spi: must be a mapping"), std::string::npos) << e;

@@ -21,16 +21,14 @@ TEST(SpidevDevice, MissingDeviceNamesThePath) {
   SpidevOptions o;
   o.path = "/dev/spidev-does-not-exist.7";
   const std::string what = ErrorOf(o);
-  EXPECT_NE(what.find("/dev/spidev-does-not-exist.7"), std::string::npos) << what;
-  EXPECT_NE(what.find("cannot open"), std::string::npos) << what;
+  EXPECT_EQ(common::testing::MissingParts(what, {"/dev/spidev-does-not-exist.7", "cannot open"}), "") << what;
 }
 
 TEST(SpidevDevice, NonSpiDeviceFailsAtTheModeIoctl) {
   SpidevOptions o;
   o.path = "/dev/null";
   const std::string what = ErrorOf(o);
-  EXPECT_NE(what.find("/dev/null"), std::string::npos) << what;
-  EXPECT_NE(what.find("SPI_IOC_WR_MODE"), std::string::npos) << what;
+  EXPECT_EQ(common::testing::MissingParts(what, {"/dev/null", "SPI_IOC_WR_MODE"}), "") << what;
 }
 
 TEST(SpidevDevice, ValidateNamesTheField) {

@@ -42,11 +42,9 @@ TEST(CameraConfig, YamlRoundTrip) {
 
 TEST(CameraConfig, ErrorsNameFileLineAndKey) {
   std::string e = ErrorOf("camera:\n  robot:\n    sat_min_frac: 2\n");
-  EXPECT_NE(e.find("robot.yaml:3"), std::string::npos) << e;
-  EXPECT_NE(e.find("camera.robot.sat_min_frac"), std::string::npos) << e;
+  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:3", "camera.robot.sat_min_frac"}), "") << e;
   e = ErrorOf("camera:\n  robot:\n    hue_centre_deg: 0\n");
-  EXPECT_NE(e.find("robot.yaml:3"), std::string::npos) << e;
-  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:3", "unknown key"}), "") << e;
   e = ErrorOf("camera:\n  width_px: wide\n");
   EXPECT_NE(e.find("camera.width_px"), std::string::npos) << e;
   e = ErrorOf("camera:\n  flush_frames: 99\n");
