@@ -23,7 +23,10 @@ struct TrialInfo {
   uint64_t seed = 0;
   std::string dds_vendor;  // the ground station's vendor
   int domain_id = 0;
-  std::optional<double> sim_speed;  // sim speed factor; nullopt: no sim (NULL)
+  // sim.time_factor (0: as fast as possible); nullopt: no sim (NULL). Named
+  // after the log's trial.sim_speed column and summary.json's key, whose
+  // formats keep the old name.
+  std::optional<double> sim_speed;
   double duration_s = 0.0;
   double stop_coverage = 0.0;  // 0: none (NULL)
   Arena arena;
