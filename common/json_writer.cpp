@@ -77,19 +77,20 @@ JsonWriter& JsonWriter::Key(std::string_view key) {
   return *this;
 }
 
-JsonWriter& JsonWriter::BeginObject() {
+void JsonWriter::Open(Scope scope, char bracket) {
   BeforeValue();
-  out_ += '{';
-  stack_.push_back(Scope::kObject);
+  out_ += bracket;
+  stack_.push_back(scope);
   first_.push_back(true);
+}
+
+JsonWriter& JsonWriter::BeginObject() {
+  Open(Scope::kObject, '{');
   return *this;
 }
 
 JsonWriter& JsonWriter::BeginArray() {
-  BeforeValue();
-  out_ += '[';
-  stack_.push_back(Scope::kArray);
-  first_.push_back(true);
+  Open(Scope::kArray, '[');
   return *this;
 }
 

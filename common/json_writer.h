@@ -63,7 +63,8 @@ class JsonWriter {
   void BeforeValue();
   void Separator();  // ',' between elements, then the indented-layout newline
   void Newline();
-  void Close(Scope scope, char bracket);
+  void Open(Scope scope, char bracket);   // Begin*: the bracket, a new scope
+  void Close(Scope scope, char bracket);  // End*: checks the scope, the bracket
 
   Layout layout_;
   std::string out_;
