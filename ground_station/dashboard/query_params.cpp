@@ -56,22 +56,22 @@ std::optional<T> ParseInRange(const std::string& name, const std::string& text, 
 
 }  // namespace
 
-double QueryReader::Double(const std::string& name, double fallback, double min, double max) {
+template <typename T>
+T QueryReader::Number(const std::string& name, T fallback, T min, T max, const char* what) {
   const std::string* text = Find(name);
   if (text == nullptr) return fallback;
   std::string error;
-  const std::optional<double> v = ParseInRange(name, *text, min, max, "a number", &error);
+  const std::optional<T> v = ParseInRange(name, *text, min, max, what, &error);
   if (!v) Fail(error);
   return v.value_or(fallback);
 }
 
+double QueryReader::Double(const std::string& name, double fallback, double min, double max) {
+  return Number(name, fallback, min, max, "a number");
+}
+
 int64_t QueryReader::Int(const std::string& name, int64_t fallback, int64_t min, int64_t max) {
-  const std::string* text = Find(name);
-  if (text == nullptr) return fallback;
-  std::string error;
-  const std::optional<int64_t> v = ParseInRange(name, *text, min, max, "an integer", &error);
-  if (!v) Fail(error);
-  return v.value_or(fallback);
+  return Number(name, fallback, min, max, "an integer");
 }
 
 std::string QueryReader::Id(const std::string& name, const std::string& fallback) {

@@ -33,6 +33,9 @@ class QueryReader {
  private:
   const std::string* Find(const std::string& name) const;
   void Fail(const std::string& message);
+  // Double and Int: `what` names the kind in the error ("a number").
+  template <typename T>
+  T Number(const std::string& name, T fallback, T min, T max, const char* what);
 
   const QueryMap& params_;
   std::string error_;
