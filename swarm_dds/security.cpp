@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "swarm_dds/participant.h"
+#include "swarm_dds/pem_file.h"
 
 #ifndef SWARM_CYCLONE_SECURITY_DIR
 #define SWARM_CYCLONE_SECURITY_DIR ""
@@ -45,23 +46,16 @@ std::string OpenSslError() {
   return buf;
 }
 
-// The one PEM object in the file at `path`, read by OpenSSL's `read`
-// (PEM_read_bio_X509, PEM_read_bio_PrivateKey); `what` names it in the error.
-template <typename Ptr, typename Read>
-Ptr ReadPem(const std::string& dir, const std::string& path, Read read, const char* what) {
-  std::unique_ptr<BIO, decltype(&BIO_free)> bio(BIO_new_file(path.c_str(), "r"), BIO_free);
-  if (!bio) throw Bad(dir, "cannot open " + path);
-  Ptr object(read(bio.get(), nullptr, nullptr, nullptr));
-  if (!object) throw Bad(dir, path + " is not " + what + " (" + OpenSslError() + ")");
-  return object;
-}
-
 X509Ptr ReadCertificate(const std::string& dir, const std::string& path) {
-  return ReadPem<X509Ptr>(dir, path, PEM_read_bio_X509, "a PEM certificate");
+  return ReadPemFile<X509Ptr>(
+      path, PEM_read_bio_X509, [&] { return Bad(dir, "cannot open " + path); },
+      [&] { return Bad(dir, path + " is not a PEM certificate (" + OpenSslError() + ")"); });
 }
 
 KeyPtr ReadPrivateKey(const std::string& dir, const std::string& path) {
-  return ReadPem<KeyPtr>(dir, path, PEM_read_bio_PrivateKey, "an unencrypted PEM private key");
+  return ReadPemFile<KeyPtr>(
+      path, PEM_read_bio_PrivateKey, [&] { return Bad(dir, "cannot open " + path); },
+      [&] { return Bad(dir, path + " is not an unencrypted PEM private key (" + OpenSslError() + ")"); });
 }
 
 std::string Utc(const ASN1_TIME* t) {

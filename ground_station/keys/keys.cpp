@@ -20,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "swarm_dds/pem_file.h"
 #include "swarm_dds/security.h"
 #include "swarm_dds/topics.h"
 
@@ -89,19 +90,15 @@ std::string KeyPem(EVP_PKEY* key) {
 }
 
 X509Ptr ReadCert(const fs::path& path) {
-  BioPtr bio(BIO_new_file(path.c_str(), "r"));
-  if (!bio) throw std::runtime_error("keys: cannot read " + path.string());
-  X509Ptr cert(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
-  if (!cert) throw SslError(path.string() + " is not a PEM certificate");
-  return cert;
+  return dds::ReadPemFile<X509Ptr>(
+      path.string(), PEM_read_bio_X509, [&] { return std::runtime_error("keys: cannot read " + path.string()); },
+      [&] { return SslError(path.string() + " is not a PEM certificate"); });
 }
 
 KeyPtr ReadKey(const fs::path& path) {
-  BioPtr bio(BIO_new_file(path.c_str(), "r"));
-  if (!bio) throw std::runtime_error("keys: cannot read " + path.string());
-  KeyPtr key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
-  if (!key) throw SslError(path.string() + " is not a PEM private key");
-  return key;
+  return dds::ReadPemFile<KeyPtr>(
+      path.string(), PEM_read_bio_PrivateKey, [&] { return std::runtime_error("keys: cannot read " + path.string()); },
+      [&] { return SslError(path.string() + " is not a PEM private key"); });
 }
 
 // --- certificates ------------------------------------------------------------------

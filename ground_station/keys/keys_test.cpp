@@ -134,6 +134,15 @@ TEST(Keys, ExpiredAndForeignCertificatesAreRefusedWithTheReason) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not issued by the identity CA"), std::string::npos) << e.what();
   }
+  // A certificate file that holds no PEM certificate is named.
+  const std::string broken = lab.Add("r8", Role::kRobot);
+  std::ofstream(fs::path(broken) / "cert.pem", std::ios::trunc) << "not a certificate\n";
+  try {
+    dds::LoadSecurityIdentity(broken);
+    FAIL() << "a broken certificate file was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cert.pem is not a PEM certificate ("), std::string::npos) << e.what();
+  }
   EXPECT_THROW(dds::LoadSecurityIdentity(lab.dir() + "/nobody"), std::runtime_error);
 }
 
