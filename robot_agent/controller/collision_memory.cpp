@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 
 namespace swarm::controller {
 namespace {

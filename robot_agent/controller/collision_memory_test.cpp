@@ -7,7 +7,7 @@
 #include <cmath>
 #include <optional>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 #include "robot_agent/controller/rng.h"
 
 namespace swarm::controller {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/angles.h"
 #include "common/hash.h"
-#include "robot_agent/controller/angles.h"
 #include "robot_agent/controller/random_walk.h"
 #include "robot_agent/controller/repel.h"
 

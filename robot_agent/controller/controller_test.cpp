@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 #include "robot_agent/controller/random_walk.h"
 #include "robot_agent/controller/repel.h"
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 
 namespace swarm::controller {
 

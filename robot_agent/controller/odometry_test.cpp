@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 
 namespace swarm::controller {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/angles.h"
 #include "common/test_util.h"
-#include "robot_agent/controller/angles.h"
 #include "robot_agent/controller/controller.h"
 
 namespace swarm::controller {

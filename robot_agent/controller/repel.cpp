@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 
 namespace swarm::controller {
 namespace {

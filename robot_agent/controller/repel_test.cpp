@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_agent/controller/angles.h"
+#include "common/angles.h"
 
 namespace swarm::controller {
 namespace {
