@@ -23,7 +23,7 @@ sim:
   errors: default
 sweep:
   metric: self_scale
-  reps: 10
+  reps: 20
   grid:
     robots.count: [1, 2, 3, 4, 5]
     controller.odometry: [time, encoder]
