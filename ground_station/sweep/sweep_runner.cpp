@@ -97,26 +97,25 @@ std::string ProgressLine(size_t done, size_t total, double elapsed_s) {
   return buf;
 }
 
-SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::ostream& progress) {
-  options.Validate();
-  const int reps = options.reps > 0 ? options.reps : sweep.reps;
-  const std::filesystem::path csv = options.out_dir / "results.csv";
-  const ResultsTable empty = EmptyTable(sweep);
-  const ResultsTable existing = ReadResults(csv, empty.param_columns, empty.metric_columns);
-  ClaimDirectory(sweep, options, progress);
+namespace {
+
+// One trial to run: its grid point, repetition, seed and spec.
+struct Job {
+  GridPoint point;
+  int rep;
+  uint64_t seed;
+  spec::TrialSpec spec;
+};
+
+// The trials this run owns (its shard) and has not finished (not in
+// `existing`), counting them into stats.trials and stats.skipped. Trial specs
+// are built here, on one thread: yaml-cpp nodes are not safe to read from
+// several threads at once.
+std::vector<Job> PlanJobs(const SweepSpec& sweep, const SweepOptions& options, int reps, const ResultsTable& existing,
+                          SweepStats& stats) {
   std::set<std::string> done_keys;
   for (const ResultRow& r : existing.rows) done_keys.insert(TrialKey(r.params, r.rep));
-
-  // Trial specs are built here, on one thread: yaml-cpp nodes are not safe
-  // to read from several threads at once.
-  struct Job {
-    GridPoint point;
-    int rep;
-    uint64_t seed;
-    spec::TrialSpec spec;
-  };
   std::vector<Job> jobs;
-  SweepStats stats;
   const std::vector<GridPoint> grid = ExpandGrid(sweep);
   // Rep-major order: a sweep cut short has every grid point at similar reps.
   for (int rep = 0; rep < reps; ++rep) {
@@ -132,6 +131,33 @@ SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::os
       jobs.push_back({p, rep, seed, BuildTrialSpec(sweep, p, seed)});
     }
   }
+  return jobs;
+}
+
+// Runs one trial: its results.csv row.
+ResultRow RunJob(const SweepSpec& sweep, const Job& job, const TrialSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  const TrialMetrics m = RunSweepTrial(job.spec, settings);
+  ResultRow row;
+  row.params = job.point.Values(sweep.params);
+  row.rep = job.rep;
+  row.seed = job.seed;
+  for (const auto& [name, value] : m) row.metrics.push_back(value);
+  row.trial_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+}  // namespace
+
+SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::ostream& progress) {
+  options.Validate();
+  const int reps = options.reps > 0 ? options.reps : sweep.reps;
+  const std::filesystem::path csv = options.out_dir / "results.csv";
+  const ResultsTable empty = EmptyTable(sweep);
+  const ResultsTable existing = ReadResults(csv, empty.param_columns, empty.metric_columns);
+  ClaimDirectory(sweep, options, progress);
+  SweepStats stats;
+  const std::vector<Job> jobs = PlanJobs(sweep, options, reps, existing, stats);
   ResultsWriter writer(csv, existing);
   const TrialSettings settings{sweep.metric, sweep.escape_distance_m};
 
@@ -160,18 +186,9 @@ SweepStats RunSweep(const SweepSpec& sweep, const SweepOptions& options, std::os
       const size_t i = next.fetch_add(1);
       if (i >= jobs.size()) return;
       const Job& job = jobs[i];
-      const uint64_t seed = job.seed;
       std::string error;
       try {
-        const auto start = std::chrono::steady_clock::now();
-        const TrialMetrics m = RunSweepTrial(job.spec, settings);
-        ResultRow row;
-        row.params = job.point.Values(sweep.params);
-        row.rep = job.rep;
-        row.seed = seed;
-        for (const auto& [name, value] : m) row.metrics.push_back(value);
-        row.trial_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        writer.Append(row);
+        writer.Append(RunJob(sweep, job, settings));
       } catch (const std::exception& e) {
         error = "trial " + job.point.Label(sweep.params) + " rep " + std::to_string(job.rep) + " failed: " + e.what();
       }
