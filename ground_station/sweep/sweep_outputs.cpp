@@ -181,33 +181,47 @@ std::string MarkdownTable(const SweepSpec& sweep, const ResultsTable& results) {
 
 namespace {
 
-// Median with IQR bars of the main metric against the first swept key.
-cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const std::vector<PointRows>& groups) {
-  using report::Axes;
-  using report::Range;
-  const MainMetric m = TableMetrics(sweep)[0];
-  const SweepParam& xp = sweep.params[0];
-  // x positions: the values if all numeric, else 0, 1, 2, ...
-  bool numeric = true;
+// The x positions of the first swept key's values: the values if all are
+// numeric (*numeric true), else 0, 1, 2, ...
+std::vector<double> XPositions(const SweepParam& xp, bool* numeric) {
+  *numeric = true;
   std::vector<double> xs;
   for (const std::string& v : xp.values) {
     double d = 0;
-    numeric = numeric && Numeric(v, &d);
+    *numeric = *numeric && Numeric(v, &d);
     xs.push_back(d);
   }
-  if (!numeric) {
+  if (!*numeric) {
     for (size_t i = 0; i < xs.size(); ++i) xs[i] = static_cast<double>(i);
   }
-  struct Pt {
-    double x;
-    std::optional<Quantile> lo, med, hi;
-    double cap;
-    std::optional<double> thesis;
-    std::string thesis_text;  // a non-numeric thesis entry ("NA")
-  };
+  return xs;
+}
+
+// One point of a curve: the quartiles of the main metric at x, the duration
+// cap (display units) and the thesis's value there.
+struct Pt {
+  double x;
+  std::optional<Quantile> lo, med, hi;
+  double cap;
+  std::optional<double> thesis;
+  std::string thesis_text;  // a non-numeric thesis entry ("NA")
+};
+
+// The curves, one per combination of the other swept keys, and the y range
+// they need.
+struct Curves {
   std::map<std::string, std::vector<Pt>> series;  // by the other params' label
-  std::vector<std::string> order;
+  std::vector<std::string> order;                 // labels in first-seen order
   double y_max = 0.0, cap_max = 0.0;
+};
+
+Curves MakeCurves(const SweepSpec& sweep, const ResultsTable& results, const std::vector<PointRows>& groups,
+                  const MainMetric& m, const std::vector<double>& xs) {
+  Curves curves;
+  auto& series = curves.series;
+  auto& order = curves.order;
+  double& y_max = curves.y_max;
+  double& cap_max = curves.cap_max;
   for (const PointRows& pr : groups) {
     std::string label;
     for (size_t k = 1; k < sweep.params.size(); ++k) {
@@ -233,7 +247,22 @@ cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const st
     if (m.censorable && s.censored > 0) cap_max = std::max(cap_max, p.cap);
     series[label].push_back(p);
   }
-  y_max = std::max(y_max, cap_max);
+  return curves;
+}
+
+// Median with IQR bars of the main metric against the first swept key.
+cv::Mat DrawCurves(const SweepSpec& sweep, const ResultsTable& results, const std::vector<PointRows>& groups) {
+  using report::Axes;
+  using report::Range;
+  const MainMetric m = TableMetrics(sweep)[0];
+  const SweepParam& xp = sweep.params[0];
+  bool numeric = true;
+  const std::vector<double> xs = XPositions(xp, &numeric);
+  Curves curves = MakeCurves(sweep, results, groups, m, xs);
+  auto& series = curves.series;
+  const std::vector<std::string>& order = curves.order;
+  const double cap_max = curves.cap_max;
+  double y_max = std::max(curves.y_max, cap_max);
   if (!(y_max > 0)) y_max = 1.0;
   const double x_lo = *std::min_element(xs.begin(), xs.end()), x_hi = *std::max_element(xs.begin(), xs.end());
   const double pad = x_hi > x_lo ? 0.08 * (x_hi - x_lo) : 0.5;
