@@ -161,6 +161,75 @@ spec::TrialSpec BuildTrialSpec(const SweepSpec& sweep, const GridPoint& point, u
   }
 }
 
+namespace {
+
+// sweep.grid: each swept key (a spec key, once) with its non-empty list of
+// distinct scalar values, and where each stands in the file.
+void ParseGrid(spec::YamlMap& m, const std::string& file, SweepSpec& out) {
+  const YAML::Node grid = m.Require("grid");
+  if (!grid.IsMap() || grid.size() == 0) m.FailAt(grid, "grid", "expected a mapping of spec keys to value lists");
+  for (auto it = grid.begin(); it != grid.end(); ++it) {
+    SweepParam p;
+    p.key = it->first.Scalar();
+    p.line = LineOf(it->first);
+    CheckKeyName(file, it->first, p.key);
+    for (const SweepParam& other : out.params) {
+      if (other.key == p.key) FailAt(file, it->first, "sweep.grid." + p.key, "swept twice");
+    }
+    const YAML::Node values = it->second;
+    if (!values.IsSequence() || values.size() == 0) {
+      FailAt(file, values, "sweep.grid." + p.key, "expected a non-empty list of values, e.g. [100, 150, 200]");
+    }
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (!values[i].IsScalar()) FailAt(file, values[i], "sweep.grid." + p.key, "values must be scalars");
+      const std::string v = values[i].Scalar();
+      for (const std::string& seen : p.values) {
+        if (seen == v) FailAt(file, values[i], "sweep.grid." + p.key, "value '" + v + "' listed twice");
+      }
+      if (v.find_first_of(",;=\"\n") != std::string::npos) {
+        FailAt(file, values[i], "sweep.grid." + p.key, "values must not contain , ; = or quotes (they name results.csv rows)");
+      }
+      p.values.push_back(v);
+      p.nodes.push_back(YAML::Clone(values[i]));
+      p.value_lines.push_back(LineOf(values[i]));
+      p.value_columns.push_back(ColumnOf(values[i]));
+    }
+    out.params.push_back(std::move(p));
+  }
+}
+
+// sweep.thesis (optional): the thesis's value at some grid points, each
+// {at: [one value per swept key], value: V}.
+void ParseThesis(spec::YamlMap& m, const std::string& file, SweepSpec& out) {
+  if (!m.Has("thesis")) return;
+  const YAML::Node thesis = m.Take("thesis");
+  if (!thesis.IsSequence()) m.FailAt(thesis, "thesis", "expected a list of {at: [values...], value: V}");
+  for (size_t i = 0; i < thesis.size(); ++i) {
+    const std::string key = "thesis[" + std::to_string(i) + "]";
+    spec::YamlMap t(thesis[i], "sweep." + key, file);
+    const YAML::Node at = t.Require("at");
+    if (!at.IsSequence() || at.size() != out.params.size()) {
+      t.FailAt(at, "at", "expected one value per swept key (" + std::to_string(out.params.size()) + ")");
+    }
+    ThesisValue tv;
+    for (size_t k = 0; k < at.size(); ++k) {
+      const std::string v = at[k].Scalar();
+      const auto& vals = out.params[k].values;
+      if (std::find(vals.begin(), vals.end(), v) == vals.end()) {
+        t.FailAt(at[k], "at", "'" + v + "' is not a value of " + out.params[k].key);
+      }
+      tv.at.push_back(v);
+    }
+    const YAML::Node value = t.Require("value");
+    if (!value.IsScalar()) t.FailAt(value, "value", "expected a number or text");
+    tv.value = value.Scalar();
+    t.RejectUnknown();
+    out.thesis.push_back(tv);
+  }
+}
+
+}  // namespace
+
 SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
@@ -198,62 +267,8 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
       m.Fail("coverage_inset_m",
              "removed: coverage is always on the coverable area; set analysis.wall_clearance_mm in the trial spec");
     }
-    const YAML::Node grid = m.Require("grid");
-    if (!grid.IsMap() || grid.size() == 0) m.FailAt(grid, "grid", "expected a mapping of spec keys to value lists");
-    for (auto it = grid.begin(); it != grid.end(); ++it) {
-      SweepParam p;
-      p.key = it->first.Scalar();
-      p.line = LineOf(it->first);
-      CheckKeyName(file, it->first, p.key);
-      for (const SweepParam& other : out.params) {
-        if (other.key == p.key) FailAt(file, it->first, "sweep.grid." + p.key, "swept twice");
-      }
-      const YAML::Node values = it->second;
-      if (!values.IsSequence() || values.size() == 0) {
-        FailAt(file, values, "sweep.grid." + p.key, "expected a non-empty list of values, e.g. [100, 150, 200]");
-      }
-      for (size_t i = 0; i < values.size(); ++i) {
-        if (!values[i].IsScalar()) FailAt(file, values[i], "sweep.grid." + p.key, "values must be scalars");
-        const std::string v = values[i].Scalar();
-        for (const std::string& seen : p.values) {
-          if (seen == v) FailAt(file, values[i], "sweep.grid." + p.key, "value '" + v + "' listed twice");
-        }
-        if (v.find_first_of(",;=\"\n") != std::string::npos) {
-          FailAt(file, values[i], "sweep.grid." + p.key, "values must not contain , ; = or quotes (they name results.csv rows)");
-        }
-        p.values.push_back(v);
-        p.nodes.push_back(YAML::Clone(values[i]));
-        p.value_lines.push_back(LineOf(values[i]));
-        p.value_columns.push_back(ColumnOf(values[i]));
-      }
-      out.params.push_back(std::move(p));
-    }
-    if (m.Has("thesis")) {
-      const YAML::Node thesis = m.Take("thesis");
-      if (!thesis.IsSequence()) m.FailAt(thesis, "thesis", "expected a list of {at: [values...], value: V}");
-      for (size_t i = 0; i < thesis.size(); ++i) {
-        const std::string key = "thesis[" + std::to_string(i) + "]";
-        spec::YamlMap t(thesis[i], "sweep." + key, file);
-        const YAML::Node at = t.Require("at");
-        if (!at.IsSequence() || at.size() != out.params.size()) {
-          t.FailAt(at, "at", "expected one value per swept key (" + std::to_string(out.params.size()) + ")");
-        }
-        ThesisValue tv;
-        for (size_t k = 0; k < at.size(); ++k) {
-          const std::string v = at[k].Scalar();
-          const auto& vals = out.params[k].values;
-          if (std::find(vals.begin(), vals.end(), v) == vals.end()) {
-            t.FailAt(at[k], "at", "'" + v + "' is not a value of " + out.params[k].key);
-          }
-          tv.at.push_back(v);
-        }
-        const YAML::Node value = t.Require("value");
-        if (!value.IsScalar()) t.FailAt(value, "value", "expected a number or text");
-        tv.value = value.Scalar();
-        t.RejectUnknown();
-        out.thesis.push_back(tv);
-      }
-    }
+    ParseGrid(m, file, out);
+    ParseThesis(m, file, out);
     m.RejectUnknown();
   } catch (const YAML::Exception& e) {
     throw spec::SpecError(file, e.mark.line + 1, e.mark.column + 1, "sweep", e.msg);
