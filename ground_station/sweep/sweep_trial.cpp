@@ -136,6 +136,96 @@ analysis::TrialAnalysis AnalyzeSweepTrial(const spec::TrialSpec& spec, const Tri
   return analysis::AnalyzeTrial(c.data, OptionsOf(spec, settings));
 }
 
+namespace {
+
+// Collisions judged against truth, summed over the robots (Table 4-2).
+void AppendMisrecognition(const analysis::TrialAnalysis& a, TrialMetrics& m) {
+  size_t truth_boundary = 0, boundary_as_robot = 0, truth_robot = 0, robot_as_boundary = 0;
+  for (const analysis::RobotResult& r : a.robots) {
+    truth_boundary += r.events.truth_boundary;
+    boundary_as_robot += r.events.boundary_as_robot;
+    truth_robot += r.events.truth_robot;
+    robot_as_boundary += r.events.robot_as_boundary;
+  }
+  m.emplace_back("boundary_collisions", static_cast<double>(truth_boundary));
+  m.emplace_back("boundary_misrecognised", static_cast<double>(boundary_as_robot));
+  m.emplace_back("misrecognition_rate", Ratio(boundary_as_robot, truth_boundary));
+  m.emplace_back("robot_collisions", static_cast<double>(truth_robot));
+  m.emplace_back("robot_as_boundary", static_cast<double>(robot_as_boundary));
+}
+
+// The robots' mean scale and extent ratios, and the thesis's head extent
+// over the robots that have one (Table 4-3).
+void AppendSelfScale(const analysis::TrialAnalysis& a, TrialMetrics& m) {
+  double scale = 0, ex = 0, ey = 0, prod = 0, ate = 0;
+  size_t n = 0;
+  for (const analysis::RobotResult& r : a.robots) {
+    const analysis::RobotAlignment& al = r.alignment;
+    if (!al.scale || !al.extent_ratio_x || !al.extent_ratio_y || !al.ate_rmse_m) continue;
+    scale += *al.scale;
+    ex += *al.extent_ratio_x;
+    ey += *al.extent_ratio_y;
+    prod += *al.extent_ratio_x * *al.extent_ratio_y;
+    ate += *al.ate_rmse_m;
+    ++n;
+  }
+  auto mean = [&](double sum) -> std::optional<double> {
+    if (n == 0) return std::nullopt;
+    return sum / static_cast<double>(n);
+  };
+  m.emplace_back("robots", static_cast<double>(a.robots.size()));
+  m.emplace_back("aligned_robots", static_cast<double>(n));
+  m.emplace_back("scale", mean(scale));
+  m.emplace_back("extent_ratio_x", mean(ex));
+  m.emplace_back("extent_ratio_y", mean(ey));
+  m.emplace_back("extent_product", mean(prod));
+  m.emplace_back("ate_rmse_m", mean(ate));
+  // The thesis's own measure, over the robots that have one.
+  double hx = 0, hy = 0, hp = 0;
+  size_t nh = 0;
+  for (const analysis::RobotResult& r : a.robots) {
+    const analysis::RobotAlignment& al = r.alignment;
+    if (!al.head_extent_ratio_x || !al.head_extent_ratio_y) continue;
+    hx += *al.head_extent_ratio_x;
+    hy += *al.head_extent_ratio_y;
+    hp += *al.head_extent_ratio_x * *al.head_extent_ratio_y;
+    ++nh;
+  }
+  auto head_mean = [&](double sum) -> std::optional<double> {
+    if (nh == 0) return std::nullopt;
+    return sum / static_cast<double>(nh);
+  };
+  m.emplace_back("head_extent_ratio_x", head_mean(hx));
+  m.emplace_back("head_extent_ratio_y", head_mean(hy));
+  m.emplace_back("head_extent_product", head_mean(hp));
+}
+
+// The first escape from the dead end (Table 4-4).
+void AppendEscape(const spec::TrialSpec& spec, const analysis::TrialAnalysis& a, TrialMetrics& m) {
+  // The first escape episode that starts inside the dead end: for the
+  // wedge x >= -r (the body touches the wedge, not the entry corridor's
+  // far end); for the corner within kCornerReach_m of its vertex (not at
+  // the room's back wall or the walls' far ends).
+  constexpr double kCornerReach_m = 0.35;
+  const double r = spec.controller.robot_radius_m;
+  const bool wedge = spec.arena.dead_end_wedge;
+  auto inside = [&](const analysis::EscapeEpisode& e) {
+    return wedge ? e.x_m >= -r : std::hypot(e.x_m, e.y_m) <= kCornerReach_m;
+  };
+  std::optional<analysis::EscapeEpisode> first;
+  for (const analysis::RobotResult& rr : a.robots) {
+    for (const analysis::EscapeEpisode& e : rr.events.escapes) {
+      if (inside(e) && (!first || e.start_s < first->start_s)) first = e;
+    }
+  }
+  m.emplace_back("entered", first ? 1.0 : 0.0);
+  m.emplace_back("escaped", first && first->escape_s ? 1.0 : 0.0);
+  m.emplace_back("escape_s", first ? first->escape_s : std::nullopt);
+  m.emplace_back("contacts", first ? std::optional<double>(first->contacts) : std::nullopt);
+}
+
+}  // namespace
+
 TrialMetrics RunSweepTrial(const spec::TrialSpec& spec, const TrialSettings& settings) {
   const Keep keep = settings.metric == MetricKind::kCoverage ? Keep::kGridOnly
                     : settings.metric == MetricKind::kMemory ? Keep::kEvents
@@ -156,88 +246,15 @@ TrialMetrics RunSweepTrial(const spec::TrialSpec& spec, const TrialSettings& set
   switch (settings.metric) {
     case MetricKind::kCoverage:
     case MetricKind::kMemory: break;
-    case MetricKind::kMisrecognition: {
-      size_t truth_boundary = 0, boundary_as_robot = 0, truth_robot = 0, robot_as_boundary = 0;
-      for (const analysis::RobotResult& r : a.robots) {
-        truth_boundary += r.events.truth_boundary;
-        boundary_as_robot += r.events.boundary_as_robot;
-        truth_robot += r.events.truth_robot;
-        robot_as_boundary += r.events.robot_as_boundary;
-      }
-      m.emplace_back("boundary_collisions", static_cast<double>(truth_boundary));
-      m.emplace_back("boundary_misrecognised", static_cast<double>(boundary_as_robot));
-      m.emplace_back("misrecognition_rate", Ratio(boundary_as_robot, truth_boundary));
-      m.emplace_back("robot_collisions", static_cast<double>(truth_robot));
-      m.emplace_back("robot_as_boundary", static_cast<double>(robot_as_boundary));
+    case MetricKind::kMisrecognition:
+      AppendMisrecognition(a, m);
       break;
-    }
-    case MetricKind::kSelfScale: {
-      double scale = 0, ex = 0, ey = 0, prod = 0, ate = 0;
-      size_t n = 0;
-      for (const analysis::RobotResult& r : a.robots) {
-        const analysis::RobotAlignment& al = r.alignment;
-        if (!al.scale || !al.extent_ratio_x || !al.extent_ratio_y || !al.ate_rmse_m) continue;
-        scale += *al.scale;
-        ex += *al.extent_ratio_x;
-        ey += *al.extent_ratio_y;
-        prod += *al.extent_ratio_x * *al.extent_ratio_y;
-        ate += *al.ate_rmse_m;
-        ++n;
-      }
-      auto mean = [&](double sum) -> std::optional<double> {
-        if (n == 0) return std::nullopt;
-        return sum / static_cast<double>(n);
-      };
-      m.emplace_back("robots", static_cast<double>(a.robots.size()));
-      m.emplace_back("aligned_robots", static_cast<double>(n));
-      m.emplace_back("scale", mean(scale));
-      m.emplace_back("extent_ratio_x", mean(ex));
-      m.emplace_back("extent_ratio_y", mean(ey));
-      m.emplace_back("extent_product", mean(prod));
-      m.emplace_back("ate_rmse_m", mean(ate));
-      // The thesis's own measure, over the robots that have one.
-      double hx = 0, hy = 0, hp = 0;
-      size_t nh = 0;
-      for (const analysis::RobotResult& r : a.robots) {
-        const analysis::RobotAlignment& al = r.alignment;
-        if (!al.head_extent_ratio_x || !al.head_extent_ratio_y) continue;
-        hx += *al.head_extent_ratio_x;
-        hy += *al.head_extent_ratio_y;
-        hp += *al.head_extent_ratio_x * *al.head_extent_ratio_y;
-        ++nh;
-      }
-      auto head_mean = [&](double sum) -> std::optional<double> {
-        if (nh == 0) return std::nullopt;
-        return sum / static_cast<double>(nh);
-      };
-      m.emplace_back("head_extent_ratio_x", head_mean(hx));
-      m.emplace_back("head_extent_ratio_y", head_mean(hy));
-      m.emplace_back("head_extent_product", head_mean(hp));
+    case MetricKind::kSelfScale:
+      AppendSelfScale(a, m);
       break;
-    }
-    case MetricKind::kEscape: {
-      // The first escape episode that starts inside the dead end: for the
-      // wedge x >= -r (the body touches the wedge, not the entry corridor's
-      // far end); for the corner within kCornerReach_m of its vertex (not at
-      // the room's back wall or the walls' far ends).
-      constexpr double kCornerReach_m = 0.35;
-      const double r = spec.controller.robot_radius_m;
-      const bool wedge = spec.arena.dead_end_wedge;
-      auto inside = [&](const analysis::EscapeEpisode& e) {
-        return wedge ? e.x_m >= -r : std::hypot(e.x_m, e.y_m) <= kCornerReach_m;
-      };
-      std::optional<analysis::EscapeEpisode> first;
-      for (const analysis::RobotResult& rr : a.robots) {
-        for (const analysis::EscapeEpisode& e : rr.events.escapes) {
-          if (inside(e) && (!first || e.start_s < first->start_s)) first = e;
-        }
-      }
-      m.emplace_back("entered", first ? 1.0 : 0.0);
-      m.emplace_back("escaped", first && first->escape_s ? 1.0 : 0.0);
-      m.emplace_back("escape_s", first ? first->escape_s : std::nullopt);
-      m.emplace_back("contacts", first ? std::optional<double>(first->contacts) : std::nullopt);
+    case MetricKind::kEscape:
+      AppendEscape(spec, a, m);
       break;
-    }
   }
   return m;
 }
