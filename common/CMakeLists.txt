@@ -17,7 +17,7 @@ swarm_add_test(swarm_common_test
           strings_test.cpp
   LIBS swarm_common swarm_json
   LABELS common)
-if(TARGET swarm_common_test)
+if(SWARM_BUILD_TESTS)
   # The process the shutdown-deadline tests stop.
   add_executable(shutdown_deadline_child shutdown_deadline_child.cpp)
   target_compile_options(shutdown_deadline_child PRIVATE ${SWARM_WARNINGS})

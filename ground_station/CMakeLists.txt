@@ -41,12 +41,13 @@ target_link_libraries(swarm_orchestrator PUBLIC swarm_recorder swarm_analysis sw
 
 add_subdirectory(calibrate)  # `swarm-gs calibrate`: odometry calibration from logs
 add_subdirectory(keys)       # `swarm-gs keys`: DDS Security keys of a lab
+add_subdirectory(export)     # `swarm-gs export`: a log as MCAP
+add_subdirectory(sweep)      # `swarm-gs sweep`: parameter sweeps (experiments/)
 
 add_executable(swarm-gs cli/swarm_gs_main.cpp cli/record_command.cpp)
 target_compile_options(swarm-gs PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common swarm_dds_cli swarm_dashboard swarm_calibrate swarm_keys)
-# swarm-gs export (MCAP); links itself into swarm-gs.
-add_subdirectory(export)
+target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common swarm_dds_cli swarm_dashboard swarm_calibrate
+                      swarm_keys swarm_export swarm_sweep)
 
 # --- tests ---------------------------------------------------------------------
 # DDS tests use domains 80-99 and 120-123, one per test.
@@ -68,7 +69,7 @@ swarm_add_test(ground_station_test
   LIBS swarm_spec swarm_log swarm_recorder swarm_orchestrator swarm_common swarm_dds_cli
   LABELS ground_station
 )
-if(TARGET ground_station_test)
+if(SWARM_BUILD_TESTS)
   target_compile_definitions(ground_station_test PRIVATE
     SWARM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
     SWARM_GS_EXE="$<TARGET_FILE:swarm-gs>"
@@ -76,16 +77,11 @@ if(TARGET ground_station_test)
   add_dependencies(ground_station_test swarm-gs gs_fake_agents keys_test_peer)
   # Outsider participants of the secured-trial tests (keys/keys_test_peer.cpp).
   target_compile_definitions(ground_station_test PRIVATE SWARM_KEYS_PEER_EXE="$<TARGET_FILE:keys_test_peer>")
-  if(TARGET sim_agents)
-    # End-to-end with the real simulator when it is part of the build.
-    target_compile_definitions(ground_station_test PRIVATE SWARM_SIM_AGENTS_EXE="$<TARGET_FILE:sim_agents>")
-    add_dependencies(ground_station_test sim_agents)
-  endif()
-  if(TARGET sim_agents AND TARGET robot_agent)
-    # Stand-ins for real robots: robot_agent --body sim (orchestrator/stand_in_test.cpp).
-    target_compile_definitions(ground_station_test PRIVATE ROBOT_AGENT_EXE="$<TARGET_FILE:robot_agent>")
-    add_dependencies(ground_station_test robot_agent)
-  endif()
+  # End-to-end with the real simulator, and robot_agent --body sim bodies
+  # standing in for real robots (orchestrator/stand_in_test.cpp).
+  target_compile_definitions(ground_station_test PRIVATE SWARM_SIM_AGENTS_EXE="$<TARGET_FILE:sim_agents>"
+                             ROBOT_AGENT_EXE="$<TARGET_FILE:robot_agent>")
+  add_dependencies(ground_station_test sim_agents robot_agent)
   # A scripted stand-in for sim_agents (real DDS, fake world) for the
   # orchestration tests.
   add_executable(gs_fake_agents orchestrator/fake_agents_main.cpp)

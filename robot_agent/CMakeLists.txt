@@ -17,8 +17,8 @@ target_compile_options(swarm_controller PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_controller PUBLIC ${PROJECT_SOURCE_DIR})
 
 # robot_agent_bodies: the body registry and the bodies built into robot_agent
-# (replay here; sim and epuck-spi link their libraries in and add one line to
-# body/body_registry.cpp).
+# (replay here; the sim and epuck-spi/pipuck libraries are linked in below, and
+# each adds one line to body/body_registry.cpp).
 add_library(robot_agent_bodies STATIC
   body/body_registry.cpp
   body/check_hardware.cpp
@@ -73,7 +73,7 @@ set(ROBOT_AGENT_TEST_SOURCES
 set(ROBOT_AGENT_TEST_LIBS swarm_controller robot_agent_bodies robot_agent_core)
 
 # The end-to-end tests spawn robot_agent and other processes: not under qemu.
-if(TARGET swarm_dds AND NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING)
   list(APPEND ROBOT_AGENT_TEST_SOURCES
     agent/agent_e2e_test.cpp           # DDS domains 40-59
     agent/agent_mixed_cli_e2e_test.cpp)  # DDS domains 130-134
@@ -83,10 +83,10 @@ if(TARGET swarm_dds AND NOT CMAKE_CROSSCOMPILING)
 endif()
 swarm_add_test(robot_agent_test SOURCES ${ROBOT_AGENT_TEST_SOURCES} LIBS ${ROBOT_AGENT_TEST_LIBS}
                LABELS robot_agent)
-if(TARGET robot_agent_test)
+if(SWARM_BUILD_TESTS)
   target_compile_definitions(robot_agent_test PRIVATE
     ROBOT_AGENT_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/controller/testdata")
-  if(TARGET robot_agent AND NOT CMAKE_CROSSCOMPILING)
+  if(NOT CMAKE_CROSSCOMPILING)
     target_compile_definitions(robot_agent_test PRIVATE ROBOT_AGENT_EXE="$<TARGET_FILE:robot_agent>"
       EPUCK_CALIBRATE_CAMERA_EXE="$<TARGET_FILE:epuck_calibrate_camera>")
     add_dependencies(robot_agent_test robot_agent epuck_calibrate_camera)
@@ -97,3 +97,5 @@ endif()
 # `epuck-spi` body library with its own test binary (epuck_body_test).
 add_subdirectory(camera)
 include(body/epuck_spi.cmake)
+# The bodies in robot_agent's registry (body/body_registry.cpp) besides replay.
+target_link_libraries(robot_agent_bodies PUBLIC swarm_sim_body swarm_epuck_body)

@@ -38,7 +38,7 @@ target_link_libraries(vicon_bridge PRIVATE swarm_vicon_bridge swarm_dds swarm_dd
                       spdlog::spdlog)
 
 swarm_add_test(vicon_bridge_test SOURCES ${_vicon_test_sources} LIBS ${_vicon_test_libs} LABELS vicon)
-if(TARGET vicon_bridge AND TARGET vicon_bridge_test)
+if(SWARM_BUILD_TESTS)
   target_compile_definitions(vicon_bridge_test PRIVATE VICON_BRIDGE_EXE="$<TARGET_FILE:vicon_bridge>")
   add_dependencies(vicon_bridge_test vicon_bridge)
 endif()

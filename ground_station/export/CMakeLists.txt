@@ -8,12 +8,11 @@ target_compile_definitions(swarm_export PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOUR
 target_link_libraries(swarm_export
   PUBLIC swarm_log swarm_analysis
   PRIVATE swarm_orchestrator swarm_json swarm_common CLI11::CLI11 SQLite::SQLite3)
-target_link_libraries(swarm-gs PRIVATE swarm_export)
 
 # The export test: a short simulated trial's log (dashboard_testlog --source
 # sim), exported by swarm-gs and read back with @mcap/core in Node
 # (tools/mcap_export/test/). Skipped when node or the npm packages are missing.
-if(SWARM_BUILD_TESTS AND TARGET dashboard_testlog)
+if(SWARM_BUILD_TESTS)
   add_test(NAME McapExport.ReadBackWithTheMcapLibrary
            COMMAND ${PROJECT_SOURCE_DIR}/tools/mcap_export/test/run_export_test.sh
                    $<TARGET_FILE:swarm-gs> $<TARGET_FILE:dashboard_testlog>)

@@ -12,7 +12,7 @@ swarm_add_test(keys_test
   LIBS swarm_keys swarm_dds
   LABELS ground_station dds
 )
-if(TARGET keys_test)
+if(SWARM_BUILD_TESTS)
   # A participant in a process of its own (keys_test_peer.cpp says why).
   add_executable(keys_test_peer keys_test_peer.cpp)
   target_compile_options(keys_test_peer PRIVATE ${SWARM_WARNINGS})

@@ -1,6 +1,5 @@
-# ground_station/sweep: parameter sweeps of batch-mode trials (experiments/).
-# Included from experiments/CMakeLists.txt (after ground_station/, so the
-# swarm-gs target exists and gets the `sweep` subcommand linked in).
+# ground_station/sweep: parameter sweeps of batch-mode trials (experiments/),
+# `swarm-gs sweep` (linked into swarm-gs by ground_station/CMakeLists.txt).
 add_library(swarm_sweep STATIC
   sweep_spec.cpp
   sweep_trial.cpp
@@ -27,11 +26,6 @@ add_executable(swarm-sweep sweep_main.cpp)
 target_compile_options(swarm-sweep PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm-sweep PRIVATE swarm_sweep swarm_common CLI11::CLI11)
 
-# swarm-gs sweep: registered in ground_station/cli/swarm_gs_main.cpp.
-if(TARGET swarm-gs)
-  target_link_libraries(swarm-gs PRIVATE swarm_sweep)
-endif()
-
 swarm_add_test(sweep_test
   SOURCES
     sweep_spec_test.cpp
@@ -45,14 +39,14 @@ swarm_add_test(sweep_test
   LIBS swarm_sweep CLI11::CLI11
   LABELS ground_station
 )
-if(TARGET sweep_test)
+if(SWARM_BUILD_TESTS)
   target_compile_definitions(sweep_test PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # A real single-node Slurm in a temporary directory (slurm_sweep_test.sh):
 # 3 shards + merge submitted by `swarm-gs sweep submit --slurm`, merged ==
 # unsharded. Skipped (exit 77) when not root or slurm-wlm is missing.
-if(SWARM_BUILD_TESTS AND TARGET swarm-gs)
+if(SWARM_BUILD_TESTS)
   add_test(NAME SlurmSweep.ShardsAndMergeOnARealCluster
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:swarm-gs>)
   set_tests_properties(SlurmSweep.ShardsAndMergeOnARealCluster PROPERTIES

@@ -5,9 +5,7 @@
 #include "robot_agent/body/epuck_spi_body.h"
 #include "robot_agent/body/pipuck_body.h"
 #include "robot_agent/body/replay_body.h"
-#ifdef SWARM_WITH_SIM_BODY
 #include "robot_agent/body/sim_body.h"
-#endif
 
 namespace swarm::body {
 
@@ -40,9 +38,7 @@ void RegisterBuiltinBodies(BodyRegistry& r) {
   r.Add("replay", MakeReplayBody);
   r.Add("epuck-spi", MakeEpuckSpiBody);
   r.Add("pipuck", MakePipuckBody);
-#ifdef SWARM_WITH_SIM_BODY
   r.Add("sim", MakeSimBody);
-#endif
 }
 
 }  // namespace

@@ -32,11 +32,7 @@ swarm_add_test(epuck_body_test
     ${_ep}/pipuck_body_test.cpp
   LIBS swarm_epuck_body
   LABELS robot_agent)
-if(TARGET epuck_body_test)
+if(SWARM_BUILD_TESTS)
   target_compile_definitions(epuck_body_test PRIVATE EPUCK_SPI_EXAMPLE_YAML="${_ep}/epuck_spi_example.yaml")
 endif()
 
-# Register `epuck-spi` in robot_agent's body registry (body_registry.cpp).
-if(TARGET robot_agent_bodies)
-  target_link_libraries(robot_agent_bodies PUBLIC swarm_epuck_body)
-endif()

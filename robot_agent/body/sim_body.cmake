@@ -2,12 +2,6 @@
 # over DDS. Included from robot_agent/CMakeLists.txt; its test lives in
 # sim_agents_test (it needs the world).
 set(_sb ${CMAKE_CURRENT_LIST_DIR})
-if(TARGET swarm_dds)
-  add_library(swarm_sim_body STATIC ${_sb}/sim_body.cpp)
-  target_compile_options(swarm_sim_body PRIVATE ${SWARM_WARNINGS})
-  target_link_libraries(swarm_sim_body PUBLIC swarm_controller swarm_dds)
-  if(TARGET robot_agent_bodies)
-    target_link_libraries(robot_agent_bodies PUBLIC swarm_sim_body)
-    target_compile_definitions(robot_agent_bodies PRIVATE SWARM_WITH_SIM_BODY)
-  endif()
-endif()
+add_library(swarm_sim_body STATIC ${_sb}/sim_body.cpp)
+target_compile_options(swarm_sim_body PRIVATE ${SWARM_WARNINGS})
+target_link_libraries(swarm_sim_body PUBLIC swarm_controller swarm_dds)

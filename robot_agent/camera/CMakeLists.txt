@@ -27,7 +27,7 @@ swarm_add_test(camera_test
   LIBS swarm_camera
   LABELS robot_agent)
 
-if(TARGET swarm::opencv_imgcodecs)
+if(SWARM_OPENCV_IMGCODECS)
   add_library(swarm_camera_tools STATIC calibrate.cpp calibrate_camera_cli.cpp)
   target_compile_options(swarm_camera_tools PRIVATE ${SWARM_WARNINGS})
   target_link_libraries(swarm_camera_tools PUBLIC swarm_camera swarm::opencv_imgcodecs swarm::spdlog CLI11::CLI11)
