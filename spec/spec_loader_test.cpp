@@ -150,6 +150,10 @@ const BaseSpecError kBaseSpecErrors[] = {
      "overlaps"},
 };
 
+// Its name, for test listings: gtest would print the struct's bytes, which
+// differ from run to run and end up in ctest's test names.
+void PrintTo(const BaseSpecError& c, std::ostream* os) { *os << c.name; }
+
 class SpecLoaderError : public ::testing::TestWithParam<BaseSpecError> {};
 
 TEST_P(SpecLoaderError, NamesTheLineAndTheKey) {
