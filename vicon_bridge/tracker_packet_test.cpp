@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "vicon_bridge/test_bytes.h"
 
@@ -16,6 +18,13 @@ ParsedDatagram Parse(const std::vector<uint8_t>& bytes) {
   ParsedDatagram out;
   ParseTrackerDatagram(bytes, out);
   return out;
+}
+
+// The names of the objects a datagram kept, in order.
+std::vector<std::string> ObjectNames(const ParsedDatagram& p) {
+  std::vector<std::string> names;
+  for (const TrackerObject& o : p.objects) names.push_back(o.name);
+  return names;
 }
 
 TEST(TrackerPacket, GoldenSingleObjectByteByByte) {
@@ -144,8 +153,7 @@ TEST(TrackerPacket, ObjectWithWrongSizeDroppedOthersKept) {
   const ParsedDatagram p = Parse(c.bytes());
   EXPECT_EQ(p.error, DatagramError::kNone);
   EXPECT_EQ(p.drops.bad_object_size, 1u);
-  ASSERT_EQ(p.objects.size(), 1u);
-  EXPECT_EQ(p.objects[0].name, "ok");
+  EXPECT_EQ(ObjectNames(p), (std::vector<std::string>{"ok"}));
 }
 
 TEST(TrackerPacket, NameWithoutNulDropped) {
@@ -155,8 +163,7 @@ TEST(TrackerPacket, NameWithoutNulDropped) {
   b.Object("good", 1, 2, 3, 0, 0, 0);
   const ParsedDatagram p = Parse(b.bytes());
   EXPECT_EQ(p.drops.bad_name, 1u);
-  ASSERT_EQ(p.objects.size(), 1u);
-  EXPECT_EQ(p.objects[0].name, "good");
+  EXPECT_EQ(ObjectNames(p), (std::vector<std::string>{"good"}));
 }
 
 TEST(TrackerPacket, TwentyThreeCharacterNameAccepted) {
@@ -184,8 +191,7 @@ TEST(TrackerPacket, NonFiniteValuesDropped) {
   b.Object("fine", 1, 2, 3, 0.1, 0.2, 0.3);
   const ParsedDatagram p = Parse(b.bytes());
   EXPECT_EQ(p.drops.non_finite, 3u);
-  ASSERT_EQ(p.objects.size(), 1u);
-  EXPECT_EQ(p.objects[0].name, "fine");
+  EXPECT_EQ(ObjectNames(p), (std::vector<std::string>{"fine"}));
 }
 
 TEST(TrackerPacket, TrailingBytesCountedButObjectsKept) {
