@@ -4,23 +4,21 @@
 
 #include <gtest/gtest.h>
 
+#include "swarm_dds/convert_test_util.h"
 #include "swarm_dds/dds_test_util.h"
 
 namespace swarm::dds::fast {
 namespace {
 
-template <typename Plain>
-void ExpectRoundTrip(const Plain& in) {
-  typename GenOf<Plain>::Type gen;
-  ToGen(in, gen);
-  Plain out;
-  FromGen(gen, out);
-  EXPECT_EQ(out, in);
-  EXPECT_FALSE(out == Plain{});  // the sample really is non-default
-}
-
 TEST(FastDdsConvert, EveryTypeRoundTrips) {
-  testing::ForEachSample(3, [](const auto& sample) { ExpectRoundTrip(sample); });
+  testing::ExpectEveryTypeRoundTrips([](const auto& in) {
+    using Plain = std::decay_t<decltype(in)>;
+    typename GenOf<Plain>::Type gen;
+    ToGen(in, gen);
+    Plain out;
+    FromGen(gen, out);
+    return out;
+  });
 }
 
 TEST(FastDdsConvert, ControllerParamsEveryField) {
