@@ -32,6 +32,14 @@ void PollAll(LogFollower& f) {
   }
 }
 
+// A finished log's model: not live, ending at end_s (within tol_s), with at
+// least min_coverage covered.
+void ExpectFinished(const TrialModel& m, double end_s, double tol_s, double min_coverage) {
+  EXPECT_FALSE(m.live());
+  EXPECT_NEAR(1e-9 * static_cast<double>(m.t_end_ns()), end_s, tol_s);
+  EXPECT_GT(m.coverage_now(), min_coverage);
+}
+
 TEST(LogFollower, FinishedLogGivesTheWholeTrial) {
   SyntheticLogOptions o = TempSyntheticLog("finished", 3, 30.0);
   o.trial.odom_scale_x = o.trial.odom_scale_y = 1.2;
@@ -47,9 +55,7 @@ TEST(LogFollower, FinishedLogGivesTheWholeTrial) {
   PollAll(f);
   std::lock_guard<std::mutex> lock(f.mutex());
   const TrialModel& m = *f.model();
-  EXPECT_FALSE(m.live());
-  EXPECT_NEAR(1e-9 * static_cast<double>(m.t_end_ns()), 30.0, 0.05);
-  EXPECT_GT(m.coverage_now(), 0.05);
+  ExpectFinished(m, 30.0, 0.05, 0.05);
   const Json robots = JsonParser::Parse(RobotsJson(m));
   ASSERT_EQ(robots["robots"].size(), 3u);
   for (const Json& r : robots["robots"].arr) {
@@ -146,9 +152,7 @@ TEST(LogFollower, ShortSimulatorTrialShowsEveryPanel) {
   PollAll(f);
   std::lock_guard<std::mutex> lock(f.mutex());
   const TrialModel& m = *f.model();
-  EXPECT_FALSE(m.live());
-  EXPECT_NEAR(1e-9 * static_cast<double>(m.t_end_ns()), 20.0, 0.1);
-  EXPECT_GT(m.coverage_now(), 0.02);
+  ExpectFinished(m, 20.0, 0.1, 0.02);
   EXPECT_GT(m.coverage_points(), 30u);
   const Json robots = JsonParser::Parse(RobotsJson(m));
   ASSERT_EQ(robots["robots"].size(), 4u);
