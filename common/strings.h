@@ -1,6 +1,8 @@
 // Small string helpers shared across folders.
 #pragma once
 
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,21 @@ inline std::vector<std::string> SplitAt(const std::string& text, char separator)
   }
   items.push_back(item);
   return items;
+}
+
+// The number `text` spells, all of it ("1.5", "2e3"; std::stod's syntax);
+// std::nullopt for "", "1.5x", "abc" or a value out of double's range. The
+// callers check their own ranges and name the option or line in the error.
+inline std::optional<double> ParseWholeDouble(const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::logic_error&) {  // invalid_argument, out_of_range
+    return std::nullopt;
+  }
+  if (used != text.size()) return std::nullopt;
+  return v;
 }
 
 }  // namespace swarm::common

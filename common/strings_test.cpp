@@ -21,5 +21,14 @@ TEST(Strings, SplitAtGivesOneMoreItemThanSeparators) {
   EXPECT_EQ(JoinWithCommas(SplitAt(",x,,", ',')), ",x,,");
 }
 
+TEST(Strings, ParseWholeDoubleTakesOnlyAWholeNumber) {
+  EXPECT_EQ(ParseWholeDouble("1.5"), 1.5);
+  EXPECT_EQ(ParseWholeDouble("2e3"), 2000.0);
+  EXPECT_EQ(ParseWholeDouble("-0.25"), -0.25);
+  for (const char* bad : {"", "1.5x", "x1", "abc", "1,5", "1e999"}) {
+    EXPECT_FALSE(ParseWholeDouble(bad).has_value()) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace swarm::common

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "common/clock.h"
+#include "common/strings.h"
 
 namespace swarm::vicon {
 
@@ -23,15 +25,9 @@ ReplayOptions ParseReplaySpeed(const std::string& text) {
     options.as_fast_as_possible = true;
     return options;
   }
-  size_t used = 0;
-  try {
-    options.speed = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) {
-    throw std::invalid_argument("--speed: expected a positive number or 'max', got '" + text + "'");
-  }
+  const std::optional<double> speed = common::ParseWholeDouble(text);
+  if (!speed) throw std::invalid_argument("--speed: expected a positive number or 'max', got '" + text + "'");
+  options.speed = *speed;
   options.Validate();
   return options;
 }

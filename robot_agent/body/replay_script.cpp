@@ -1,8 +1,11 @@
 #include "robot_agent/body/replay_script.h"
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/strings.h"
 
 namespace swarm::body {
 namespace {
@@ -25,15 +28,9 @@ uint64_t ParseUint(const std::string& token, uint64_t lo, uint64_t hi, const std
 }
 
 double ParsePositive(const std::string& token, const std::string& what, const std::string& source, int line) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(token, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != token.size() || !(v > 0.0) || v > 1e6) Fail(source, line, what + " '" + token + "' must be a positive number");
-  return v;
+  const std::optional<double> v = common::ParseWholeDouble(token);
+  if (!v || !(*v > 0.0) || *v > 1e6) Fail(source, line, what + " '" + token + "' must be a positive number");
+  return *v;
 }
 
 wire::CameraClass ParseCamera(const std::string& token, const std::string& source, int line) {

@@ -34,6 +34,7 @@
 #include "sim_agents/dds_node.h"
 #include "sim_agents/handover.h"
 #include "common/host.h"
+#include "common/strings.h"
 #include "swarm_dds/participant.h"
 
 namespace {
@@ -54,15 +55,9 @@ std::vector<std::string> SplitIds(const std::string& s) {
 // "max" -> 0 (as fast as possible), else a positive factor.
 double ParseTimeFactor(const std::string& s) {
   if (s == "max") return 0.0;
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !(v > 0.0)) throw std::invalid_argument("--time-factor " + s + ": must be 'max' or a number > 0");
-  return v;
+  const std::optional<double> v = swarm::common::ParseWholeDouble(s);
+  if (!v || !(*v > 0.0)) throw std::invalid_argument("--time-factor " + s + ": must be 'max' or a number > 0");
+  return *v;
 }
 
 // The SimSpec of this process: --robots and --remote simulated, the other

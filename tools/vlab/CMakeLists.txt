@@ -4,6 +4,7 @@
 add_library(swarm_vlab STATIC link_model.cpp)
 target_compile_options(swarm_vlab PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_vlab PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarm_vlab PUBLIC swarm_common)  # common/strings.h
 
 add_executable(vlab_switch vlab_switch_main.cpp)
 target_compile_options(vlab_switch PRIVATE ${SWARM_WARNINGS})

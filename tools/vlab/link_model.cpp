@@ -1,8 +1,11 @@
 #include "tools/vlab/link_model.h"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/strings.h"
 
 namespace swarm::vlab {
 namespace {
@@ -33,14 +36,9 @@ void ParseLinkParams(const std::string& text, LinkParams& p) {
     if (eq == std::string::npos) throw std::invalid_argument("'" + token + "': expected key=value");
     const std::string key = token.substr(0, eq);
     const std::string value = token.substr(eq + 1);
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != value.size()) throw std::invalid_argument("'" + token + "': not a number");
+    const std::optional<double> parsed = common::ParseWholeDouble(value);
+    if (!parsed) throw std::invalid_argument("'" + token + "': not a number");
+    const double v = *parsed;
     if (key == "loss") {
       out.loss = v;
     } else if (key == "delay_ms") {
