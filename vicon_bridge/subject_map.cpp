@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "common/yaml_file.h"
+
 namespace swarm::vicon {
 namespace {
 
@@ -57,14 +59,7 @@ void SubjectMap::Add(const std::string& vicon_name, const std::string& published
 }
 
 void SubjectMap::LoadYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot open the subject map file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = common::LoadYamlFile(path, "cannot open the subject map file");
   if (!root.IsMap()) {
     throw std::invalid_argument(path + ": expected a map with a 'subjects' key");
   }

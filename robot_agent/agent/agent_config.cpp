@@ -5,20 +5,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/yaml_file.h"
 #include "robot_agent/agent/loop_priority.h"
 
 namespace swarm::agent {
 
 AgentConfig LoadAgentConfig(const std::string& path) {
   AgentConfig config;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot open config file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = common::LoadYamlFile(path, "cannot open config file");
   const YAML::Node agent = root["agent"];
   if (!agent) return config;
   auto where = [&](const YAML::Node& n, const std::string& key) {

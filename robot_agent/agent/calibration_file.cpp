@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/yaml_file.h"
 #include "robot_agent/controller/odometry.h"
 
 namespace swarm::agent {
@@ -156,14 +157,7 @@ std::vector<wire::RobotCalibration> CalibrationFile::ToWire() const {
 }
 
 CalibrationFile LoadCalibrationFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot read calibration file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = common::LoadYamlFile(path, "cannot read calibration file");
   const Where w{path};
   if (!root.IsMap()) throw std::invalid_argument(path + ": a calibration file is a map with version: and robots:");
   if (!root["version"]) throw std::invalid_argument(path + ": version: missing (this reader knows version 1)");
