@@ -17,8 +17,7 @@ void EventLedger::Seed(const std::vector<EventKey>& keys) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const EventKey& k : keys) AdmitLocked(k.robot_id, k.trial_id, k.seq, k.is_trial_stop);
-    admitted_ = 0;
-    repeats_ = 0;
+    counts_ = {};
   }
   trial_stop_.notify_all();
 }
@@ -27,7 +26,7 @@ bool EventLedger::AdmitLocked(const std::string& robot_id, const std::string& tr
                               bool is_trial_stop) {
   Stream& s = streams_[{robot_id, trial_id}];
   if (seq < s.contiguous || (seq > s.contiguous && !s.above.insert(seq).second)) {
-    ++repeats_;
+    ++counts_.repeats;
     return false;
   }
   if (seq == s.contiguous) {
@@ -38,7 +37,7 @@ bool EventLedger::AdmitLocked(const std::string& robot_id, const std::string& tr
     }
   }
   if (is_trial_stop) s.trial_stop = true;
-  ++admitted_;
+  ++counts_.admitted;
   return true;
 }
 
@@ -66,14 +65,9 @@ std::vector<std::string> EventLedger::WaitForTrialStops(const std::string& trial
   return MissingLocked(trial_id, robot_ids);
 }
 
-int64_t EventLedger::admitted() const {
+EventLedger::Counts EventLedger::counts() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return admitted_;
-}
-
-int64_t EventLedger::repeats() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return repeats_;
+  return counts_;
 }
 
 }  // namespace swarm::recorder

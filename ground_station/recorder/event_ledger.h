@@ -39,9 +39,17 @@ class EventLedger {
   std::vector<std::string> WaitForTrialStops(const std::string& trial_id, const std::vector<std::string>& robot_ids,
                                              std::chrono::milliseconds bound) const;
 
-  // Events admitted and repeats refused so far.
-  int64_t admitted() const;
-  int64_t repeats() const;
+  // Offers so far (since construction or the last Seed), read under one lock:
+  // admitted + repeats is every event offered.
+  struct Counts {
+    // Events let into the log.
+    int64_t admitted = 0;
+    // Events refused as repeats of ones already in.
+    int64_t repeats = 0;
+  };
+  Counts counts() const;
+  int64_t admitted() const { return counts().admitted; }
+  int64_t repeats() const { return counts().repeats; }
 
  private:
   // One robot in one trial. Seqs run from 0 per trial and mostly arrive in
@@ -57,8 +65,7 @@ class EventLedger {
   mutable std::mutex mutex_;
   mutable std::condition_variable trial_stop_;
   std::map<std::pair<std::string, std::string>, Stream> streams_;  // (robot_id, trial_id)
-  int64_t admitted_ = 0;
-  int64_t repeats_ = 0;
+  Counts counts_;
 };
 
 }  // namespace swarm::recorder

@@ -60,24 +60,10 @@ void FakeEpuck2::SetSteps(int32_t left, int32_t right) {
   steps_ = {static_cast<double>(left), static_cast<double>(right)};
 }
 
-Actuators FakeEpuck2::last_command() const {
+FakeEpuck2::Snapshot FakeEpuck2::snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return command_;
-}
-
-int FakeEpuck2::transfers() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return transfers_;
-}
-
-int FakeEpuck2::bad_commands() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return bad_commands_;
-}
-
-std::array<int32_t, 2> FakeEpuck2::steps() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return {static_cast<int32_t>(std::lround(steps_[0])), static_cast<int32_t>(std::lround(steps_[1]))};
+  return {command_, transfers_, bad_commands_,
+          {static_cast<int32_t>(std::lround(steps_[0])), static_cast<int32_t>(std::lround(steps_[1]))}};
 }
 
 }  // namespace swarm::body::i2c

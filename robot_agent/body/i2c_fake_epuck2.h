@@ -39,10 +39,18 @@ class FakeEpuck2 final : public I2cDevice {
   void SetProximity(const std::array<uint16_t, 8>& proximity);
   void SetSteps(int32_t left, int32_t right);
 
-  Actuators last_command() const;      // last packet with a good checksum
-  int transfers() const;
-  int bad_commands() const;            // actuator packets ignored for their checksum
-  std::array<int32_t, 2> steps() const;
+  // What the fake has seen, read under one lock (one consistent moment).
+  struct Snapshot {
+    // The last actuator packet with a good checksum.
+    Actuators last_command;
+    // Transactions attempted, the failed ones included.
+    int transfers = 0;
+    // Actuator packets ignored for their checksum.
+    int bad_commands = 0;
+    // The wheels' step counters, left and right, in whole steps (not wrapped).
+    std::array<int32_t, 2> steps{0, 0};
+  };
+  Snapshot snapshot() const;
 
  private:
   FakeEpuck2Options options_;

@@ -44,8 +44,9 @@ TEST(PipuckBody, TransactsAt20HzAndHoldsTheReadingBetween) {
     EXPECT_EQ(f.ir[7], 4095);
   }
   // Ticks 1 and 6 transacted (the first tick always does).
-  EXPECT_EQ(r.fake->transfers(), 2);
-  EXPECT_EQ(r.fake->last_command().left_steps_s, 600);
+  const FakeEpuck2::Snapshot seen = r.fake->snapshot();
+  EXPECT_EQ(seen.transfers, 2);
+  EXPECT_EQ(seen.last_command.left_steps_s, 600);
   EXPECT_EQ(r.body->readings().command.right_steps_s, 600);
 }
 
@@ -67,10 +68,10 @@ TEST(PipuckBody, CommandLatencyIsAtMostOneSensorPeriod) {
   controller::WheelCommand c = Forward();
   for (int tick = 1; tick < 5; ++tick) {
     r.body->Exchange(c);
-    EXPECT_EQ(r.fake->last_command().left_steps_s, 0) << tick;  // not sent yet
+    EXPECT_EQ(r.fake->snapshot().last_command.left_steps_s, 0) << tick;  // not sent yet
   }
   r.body->Exchange(c);
-  EXPECT_EQ(r.fake->last_command().left_steps_s, 600);
+  EXPECT_EQ(r.fake->snapshot().last_command.left_steps_s, 600);
 }
 
 // Every fault: Exchange() throws, a stop goes out at once, probes every
@@ -83,8 +84,8 @@ void ExpectFaultAndRecovery(I2cFault fault, const char* needle) {
   r.fake->Inject(fault, 1);
   EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>([&] { r.body->Exchange(Forward()); }, needle));
   EXPECT_TRUE(r.body->faulted());
-  EXPECT_EQ(r.fake->last_command().left_steps_s, 0) << "stop sent right after the fault";
-  const int transfers = r.fake->transfers();
+  EXPECT_EQ(r.fake->snapshot().last_command.left_steps_s, 0) << "stop sent right after the fault";
+  const int transfers = r.fake->snapshot().transfers;
   int recovered_at = -1;
   for (int tick = 1; tick <= 40 && recovered_at < 0; ++tick) {
     try {
@@ -94,8 +95,8 @@ void ExpectFaultAndRecovery(I2cFault fault, const char* needle) {
     }
   }
   EXPECT_EQ(recovered_at, 30);  // probes at 10, 20, 30 (default 10 ticks, 3 good probes)
-  EXPECT_EQ(r.fake->transfers(), transfers + 3);
-  EXPECT_EQ(r.fake->last_command().left_steps_s, 0);  // the recovering exchange still sent zero
+  EXPECT_EQ(r.fake->snapshot().transfers, transfers + 3);
+  EXPECT_EQ(r.fake->snapshot().last_command.left_steps_s, 0);  // the recovering exchange still sent zero
   EXPECT_FALSE(r.body->faulted());
   EXPECT_EQ(r.body->readings().faults, 1u);
 }
@@ -130,9 +131,9 @@ TEST(PipuckBody, FailedProbeRestartsTheCount) {
 TEST(PipuckBody, StopAndDestructorSendZeroSpeeds) {
   Rig r;
   r.body->Exchange(Forward());
-  EXPECT_EQ(r.fake->last_command().left_steps_s, 600);
+  EXPECT_EQ(r.fake->snapshot().last_command.left_steps_s, 600);
   r.body->Stop();
-  EXPECT_EQ(r.fake->last_command().left_steps_s, 0);
+  EXPECT_EQ(r.fake->snapshot().last_command.left_steps_s, 0);
 }
 
 TEST(PipuckConfig, ReadsKeysAndRejectsBadOnes) {

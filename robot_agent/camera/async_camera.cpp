@@ -39,14 +39,9 @@ std::optional<wire::CameraClass> AsyncCamera::Poll() {
   return out;
 }
 
-Classification AsyncCamera::last_classification() const {
+CameraStats AsyncCamera::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return last_;
-}
-
-CameraTimings AsyncCamera::timings() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return timings_;
+  return stats_;
 }
 
 void AsyncCamera::Run() {
@@ -77,14 +72,14 @@ void AsyncCamera::Run() {
     const int64_t t2 = common::MonotonicNowNs();
     std::lock_guard<std::mutex> lock(mutex_);
     busy_ = false;
-    timings_.last_capture_ns = t1 - t0;
-    timings_.last_classify_ns = t2 - t1;
+    stats_.last_capture_ns = t1 - t0;
+    stats_.last_classify_ns = t2 - t1;
     if (classified) {
-      last_ = result;
+      stats_.last_classification = result;
       answer_ = result.camera_class;
-      ++timings_.answered;
+      ++stats_.answered;
     } else {
-      ++timings_.capture_failures;
+      ++stats_.capture_failures;
       answer_ = wire::CameraClass::kNone;
     }
   }

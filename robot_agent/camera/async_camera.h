@@ -20,10 +20,17 @@
 
 namespace swarm::camera {
 
-struct CameraTimings {
-  int64_t last_capture_ns = 0;   // skip + read of the last answered request
-  int64_t last_classify_ns = 0;  // classification of that frame
+// What the camera has done so far, read under one lock (one consistent moment).
+struct CameraStats {
+  // Details of the last classified frame (fractions, for diagnostics).
+  Classification last_classification;
+  // Skip + read of the last served request, ns.
+  int64_t last_capture_ns = 0;
+  // Classification of that frame, ns.
+  int64_t last_classify_ns = 0;
+  // Requests answered with a classification.
   uint64_t answered = 0;
+  // Requests answered kNone (no frame, or a frame the classifier refused).
   uint64_t capture_failures = 0;
 };
 
@@ -37,9 +44,7 @@ class AsyncCamera final : public Camera {
   void Request() override;
   std::optional<wire::CameraClass> Poll() override;
 
-  // Details of the last answer (fractions for diagnostics) and timings.
-  Classification last_classification() const;
-  CameraTimings timings() const;
+  CameraStats stats() const;
 
  private:
   void Run();
@@ -53,8 +58,7 @@ class AsyncCamera final : public Camera {
   bool busy_ = false;  // the worker is serving a request
   bool stop_ = false;
   std::optional<wire::CameraClass> answer_;
-  Classification last_;
-  CameraTimings timings_;
+  CameraStats stats_;
   std::thread worker_;  // last: starts after everything above exists
 };
 

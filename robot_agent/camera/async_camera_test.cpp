@@ -39,8 +39,8 @@ TEST(AsyncCamera, AnswersARequestOnceWithTheClassOfAFreshFrame) {
   ASSERT_TRUE(answer.has_value());
   EXPECT_EQ(*answer, wire::CameraClass::kBoundary);
   EXPECT_FALSE(camera.Poll().has_value());  // exactly once
-  EXPECT_EQ(camera.timings().answered, 1u);
-  EXPECT_GT(camera.last_classification().boundary_frac, 0.08);
+  EXPECT_EQ(camera.stats().answered, 1u);
+  EXPECT_GT(camera.stats().last_classification.boundary_frac, 0.08);
 }
 
 TEST(AsyncCamera, RepeatedRequestsWhileBusyGiveOneAnswer) {
@@ -51,7 +51,7 @@ TEST(AsyncCamera, RepeatedRequestsWhileBusyGiveOneAnswer) {
   ASSERT_TRUE(answer.has_value());
   EXPECT_EQ(*answer, wire::CameraClass::kRobot);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  EXPECT_LE(camera.timings().answered, 2u);  // merged (at most one more if a request landed after the first capture)
+  EXPECT_LE(camera.stats().answered, 2u);  // merged (at most one more if a request landed after the first capture)
 }
 
 TEST(AsyncCamera, FailedCaptureAnswersNone) {
@@ -60,7 +60,7 @@ TEST(AsyncCamera, FailedCaptureAnswersNone) {
   const auto [answer, ticks] = PollLikeTheLoop(camera);
   ASSERT_TRUE(answer.has_value());
   EXPECT_EQ(*answer, wire::CameraClass::kNone);
-  EXPECT_EQ(camera.timings().capture_failures, 1u);
+  EXPECT_EQ(camera.stats().capture_failures, 1u);
 }
 
 TEST(AsyncCamera, DestroysCleanlyWithARequestPending) {

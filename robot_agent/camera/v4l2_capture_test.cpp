@@ -32,17 +32,19 @@ TEST(V4l2Capture, SetsUpInTheKernelsOrderAndTearsDown) {
     V4l2Capture cap(Config(), dev);
     const std::vector<std::string> expected = {"QUERYCAP", "S_FMT", "REQBUFS", "QUERYBUF", "QUERYBUF",
                                                "QBUF", "QBUF", "STREAMON"};
-    EXPECT_EQ(dev.calls(), expected);
-    EXPECT_TRUE(dev.streaming());
-    EXPECT_EQ(dev.mappings(), 2);
+    const FakeV4l2Device::Snapshot streaming = dev.snapshot();
+    EXPECT_EQ(streaming.calls, expected);
+    EXPECT_TRUE(streaming.streaming);
+    EXPECT_EQ(streaming.mappings, 2);
     EXPECT_EQ(cap.format().pixel_format, static_cast<uint32_t>(V4L2_PIX_FMT_UYVY));
     EXPECT_EQ(cap.format().width_px, 640);
     EXPECT_EQ(cap.format().bytes_per_line, 1280);
   }
-  EXPECT_FALSE(dev.streaming());
-  EXPECT_EQ(dev.mappings(), 0);
-  EXPECT_EQ(dev.open_fds(), 0);
-  const auto calls = dev.calls();
+  const FakeV4l2Device::Snapshot closed = dev.snapshot();
+  EXPECT_FALSE(closed.streaming);
+  EXPECT_EQ(closed.mappings, 0);
+  EXPECT_EQ(closed.open_fds, 0);
+  const std::vector<std::string>& calls = closed.calls;
   ASSERT_GE(calls.size(), 2u);
   EXPECT_EQ(calls[calls.size() - 2], "STREAMOFF");
   EXPECT_EQ(calls.back(), "REQBUFS");  // count 0: buffers freed before close
@@ -98,7 +100,7 @@ TEST(V4l2Capture, RefusesAFormatItCannotConvert) {
     EXPECT_NE(std::string(e.what()).find("/dev/video0: the driver offers MJPG instead of UYVY"), std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(dev.open_fds(), 0);  // closed on the way out
+  EXPECT_EQ(dev.snapshot().open_fds, 0);  // closed on the way out
 }
 
 TEST(V4l2Capture, RefusesDevicesWithoutCaptureOrStreaming) {
@@ -110,7 +112,7 @@ TEST(V4l2Capture, RefusesDevicesWithoutCaptureOrStreaming) {
   FakeV4l2Device read_only(o, nullptr);
   EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>(
       [&] { V4l2Capture cap(Config(), read_only); }, "no streaming I/O"));
-  EXPECT_EQ(read_only.open_fds(), 0);
+  EXPECT_EQ(read_only.snapshot().open_fds, 0);
 }
 
 // A failure half-way through the setup undoes what was done (no leaked
@@ -120,8 +122,8 @@ TEST(V4l2Capture, FailedSetupUndoesItself) {
   dev.FailNext(VIDIOC_STREAMON, EIO);
   EXPECT_TRUE(common::testing::ThrowsWith<std::runtime_error>(
       [&] { V4l2Capture cap(Config(), dev); }, "VIDIOC_STREAMON: Input/output error"));
-  EXPECT_EQ(dev.mappings(), 0);
-  EXPECT_EQ(dev.open_fds(), 0);
+  EXPECT_EQ(dev.snapshot().mappings, 0);
+  EXPECT_EQ(dev.snapshot().open_fds, 0);
 }
 
 TEST(V4l2Capture, BuffersCycleInOrderAndSkipDropsFrames) {
@@ -129,7 +131,7 @@ TEST(V4l2Capture, BuffersCycleInOrderAndSkipDropsFrames) {
   CaptureConfig c = Config();
   c.buffers = 3;
   V4l2Capture cap(c, dev);
-  EXPECT_EQ(dev.mappings(), 3);
+  EXPECT_EQ(dev.snapshot().mappings, 3);
   cv::Mat bgr;
   for (uint32_t i = 0; i < 7; ++i) {  // more reads than buffers: each is queued back
     ASSERT_TRUE(cap.Read(bgr, 100)) << i << ": " << cap.last_error();

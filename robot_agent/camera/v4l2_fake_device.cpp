@@ -294,31 +294,11 @@ int FakeV4l2Device::PollIn(int fd, int timeout_ms) {
   return 0;
 }
 
-std::vector<std::string> FakeV4l2Device::calls() const {
+FakeV4l2Device::Snapshot FakeV4l2Device::snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return calls_;
-}
-
-int FakeV4l2Device::open_fds() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return static_cast<int>(fds_.size());
-}
-
-int FakeV4l2Device::mappings() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  int n = 0;
-  for (const Buffer& b : buffers_) n += b.maps;
-  return n;
-}
-
-bool FakeV4l2Device::streaming() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return streaming_;
-}
-
-uint32_t FakeV4l2Device::frames_delivered() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return sequence_;
+  int mappings = 0;
+  for (const Buffer& b : buffers_) mappings += b.maps;
+  return {calls_, static_cast<int>(fds_.size()), mappings, streaming_, sequence_};
 }
 
 }  // namespace swarm::camera

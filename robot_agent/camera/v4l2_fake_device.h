@@ -58,13 +58,20 @@ class FakeV4l2Device final : public V4l2Io {
   // The next dequeued frame carries V4L2_BUF_FLAG_ERROR.
   void CorruptNextFrame();
 
-  // Inspection: the ioctl names in call order ("QUERYCAP", "S_FMT", ...),
-  // open descriptors, live mappings, streaming state, frames delivered.
-  std::vector<std::string> calls() const;
-  int open_fds() const;
-  int mappings() const;
-  bool streaming() const;
-  uint32_t frames_delivered() const;
+  // Inspection: the device's state, read under one lock (one consistent moment).
+  struct Snapshot {
+    // The ioctl names in call order ("QUERYCAP", "S_FMT", ...).
+    std::vector<std::string> calls;
+    // Descriptors opened and not yet closed.
+    int open_fds = 0;
+    // Buffer mappings not yet unmapped.
+    int mappings = 0;
+    // Between STREAMON and STREAMOFF.
+    bool streaming = false;
+    // Frames dequeued so far.
+    uint32_t frames_delivered = 0;
+  };
+  Snapshot snapshot() const;
 
  private:
   struct Buffer {
