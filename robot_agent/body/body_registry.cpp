@@ -2,8 +2,7 @@
 
 #include <stdexcept>
 
-#include "robot_agent/body/epuck_spi_body.h"
-#include "robot_agent/body/pipuck_body.h"
+#include "robot_agent/body/board_body_factory.h"
 #include "robot_agent/body/replay_body.h"
 #include "robot_agent/body/sim_body.h"
 

@@ -9,13 +9,15 @@ add_library(swarm_epuck_body STATIC
   ${_ep}/epuck_spi_config.cpp
   ${_ep}/epuck_spi_motion.cpp
   ${_ep}/epuck_spi_body.cpp
-  ${_ep}/epuck_spi_factory.cpp
   ${_ep}/fault_latch.cpp
-  ${_ep}/board_body_options.cpp
-  # `pipuck`: e-puck2 + Pi-puck over I2C (shares the motion, fault and camera parts)
+  ${_ep}/board_config.cpp
+  ${_ep}/board_body.cpp
+  ${_ep}/board_body_factory.cpp
+  # `pipuck`: e-puck2 + Pi-puck over I2C (a BoardBody like `epuck-spi`)
   ${_ep}/i2c_codec.cpp
   ${_ep}/i2c_dev.cpp
   ${_ep}/i2c_fake_epuck2.cpp
+  ${_ep}/pipuck_config.cpp
   ${_ep}/pipuck_body.cpp)
 target_compile_options(swarm_epuck_body PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_epuck_body PUBLIC swarm_wire swarm_camera yaml-cpp)

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "robot_agent/body/body_registry.h"
+#include "robot_agent/body/board_body_factory.h"
 #include "robot_agent/body/spi_fake_dspic.h"
 #include "robot_agent/body/spi_spidev.h"
 
@@ -71,7 +71,7 @@ TEST(EpuckSpiBody, ReportsIrAndClampsNegativeProximity) {
   rig.dspic->Script({s});
   const auto frame = rig.body->Exchange(Forward(0));
   EXPECT_EQ(frame.ir, (std::array<uint16_t, 8>{0, 120, 200, 4095, 0, 5, 6, 7}));
-  EXPECT_EQ(rig.body->readings().raw.batt, 3500);
+  EXPECT_EQ(rig.body->raw().batt, 3500);
   EXPECT_EQ(frame.camera, wire::CameraClass::kNone);
 }
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "robot_agent/body/epuck_spi_config.h"
+#include "robot_agent/body/board_config.h"
 
 namespace swarm::body {
 

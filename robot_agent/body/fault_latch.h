@@ -12,6 +12,8 @@
 #include <string>
 #include <utility>
 
+#include "robot_agent/body/bus_error.h"
+
 namespace swarm::body {
 
 // What the body does when an exchange fails (see README_hardware.md).
@@ -34,7 +36,7 @@ class FaultLatch {
   // probe is due now; then runs `probe()` (the zero-speed exchange, which
   // throws BusError when it fails: counted in `faults`) and throws until
   // recover_after_ok probes in a row have succeeded, then releases the latch.
-  template <typename BusError, typename Probe>
+  template <typename Probe>
   void Retry(Probe probe, uint64_t& faults) {
     AwaitProbe();
     try {

@@ -23,7 +23,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <stdexcept>
+
+#include "robot_agent/body/bus_error.h"
 
 namespace swarm::body::i2c {
 
@@ -41,9 +42,9 @@ constexpr uint8_t kStepsMode = 1u << 2;
 
 // Any failure of one transaction: the ioctl failed (bus error, no
 // acknowledge, adapter timeout), or the reply is not a valid packet.
-class I2cError : public std::runtime_error {
+class I2cError : public BusError {
  public:
-  using std::runtime_error::runtime_error;
+  using BusError::BusError;
 };
 
 struct Actuators {

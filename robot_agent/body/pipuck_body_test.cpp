@@ -10,7 +10,7 @@
 
 #include <chrono>
 
-#include "robot_agent/body/body_registry.h"
+#include "robot_agent/body/board_body_factory.h"
 #include "robot_agent/body/i2c_fake_epuck2.h"
 
 namespace swarm::body {

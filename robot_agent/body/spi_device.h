@@ -3,17 +3,17 @@
 // and FakeDspic (spi_fake_dspic.h, a test double that plays the dsPIC).
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
+#include "robot_agent/body/bus_error.h"
 #include "robot_agent/body/spi_codec.h"
 
 namespace swarm::body::spi {
 
 // Any failure of one exchange (ioctl error, short transfer, device gone).
-class SpiError : public std::runtime_error {
+class SpiError : public BusError {
  public:
-  using std::runtime_error::runtime_error;
+  using BusError::BusError;
 };
 
 class SpiDevice {

@@ -1,8 +1,8 @@
 // Small helpers to read a per-robot hardware YAML with errors that name the
 // file, the line and the key ("epuck-03.yaml:12: motion.axle_m = -1: must be
 // > 0"), and to reject unknown keys (a typo must not silently fall back to a
-// default). Shared by the e-puck body (robot_agent/body/epuck_spi_config.*)
-// and the camera (robot_agent/camera/camera_config.*).
+// default). Shared by the board bodies' configs (robot_agent/body/board_config.*,
+// epuck_spi_config.*, pipuck_config.*) and the camera's (camera_config.*).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -79,6 +79,18 @@ void Read(const std::string& file, const YAML::Node& node, const std::string& pa
     rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
   }
   throw std::invalid_argument(Where(file, where) + ": " + what);
+}
+
+// Runs `validate()`, the check of values read from `root`; a
+// std::invalid_argument it throws is re-thrown at the line of the key it
+// names (RethrowAtKey): "robot.yaml:12: motion.axle_m = -1: must be > 0".
+template <typename Validate>
+void ValidateAtKey(const std::string& file, const YAML::Node& root, Validate validate) {
+  try {
+    validate();
+  } catch (const std::invalid_argument& e) {
+    RethrowAtKey(file, root, e);
+  }
 }
 
 // Loads a YAML file; a syntax error names the file and line.
