@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace swarm::body {
 namespace {
@@ -20,11 +22,14 @@ TEST(EpuckSpiConfig, DefaultsAreTheThesisCalibration) {
   EXPECT_EQ(c.spi.path, "/dev/spidev1.0");
   EXPECT_EQ(c.spi.mode, 1);
   EXPECT_EQ(c.spi.bits_per_word, 16);
-  EXPECT_DOUBLE_EQ(c.motion.forward_command_steps_s, 600);
-  EXPECT_DOUBLE_EQ(c.motion.forward_speed_m_s, 0.10);
-  EXPECT_DOUBLE_EQ(c.motion.turn_command_steps_s, 410);
-  EXPECT_DOUBLE_EQ(c.motion.turn_rate_deg_s, 100);
-  EXPECT_EQ(c.motion.max_command_steps_s, 800);
+  // 600 steps/s drive at 10 cm/s; 410 steps/s spin at 100 deg/s.
+  const MotionCalibration thesis{.forward_command_steps_s = 600,
+                                 .forward_speed_m_s = 0.10,
+                                 .turn_command_steps_s = 410,
+                                 .turn_rate_deg_s = 100,
+                                 .axle_m = 0.053,
+                                 .max_command_steps_s = 800};
+  EXPECT_EQ(c.motion, thesis);
   EXPECT_TRUE(c.camera_enabled);
 }
 
@@ -46,34 +51,30 @@ camera: {enabled: false, device: /dev/video1}
 )"), "robot.yaml");
   EXPECT_EQ(c.spi.path, "/dev/spidev0.1");
   EXPECT_EQ(c.spi.speed_hz, 1000000u);
-  EXPECT_DOUBLE_EQ(c.motion.forward_command_steps_s, 650);
-  EXPECT_DOUBLE_EQ(c.motion.forward_speed_m_s, 0.09);
-  EXPECT_EQ(c.motion.max_command_steps_s, 700);
+  MotionCalibration motion;  // the defaults but for the three keys given
+  motion.forward_command_steps_s = 650;
+  motion.forward_speed_m_s = 0.09;
+  motion.max_command_steps_s = 700;
+  EXPECT_EQ(c.motion, motion);
   EXPECT_EQ(c.fault.retry_interval_ticks, 5);
   EXPECT_FALSE(c.camera_enabled);
 }
 
 TEST(EpuckSpiConfig, ErrorsNameFileLineAndKey) {
-  std::string e = ErrorOf("spi:\n  device: /dev/x\nmotion:\n  axle_m: -0.05\n");
-  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:4", "motion.axle_m"}), "") << e;
-
-  e = ErrorOf("motion:\n  forward_speed_ms: 0.1\n");  // typo: missing underscore
-  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:2", "motion.forward_speed_ms", "unknown key"}), "") << e;
-
-  e = ErrorOf("motion:\n  max_command_steps_s: fast\n");
-  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:2", "'fast'"}), "") << e;
-
-  e = ErrorOf("motion:\n  max_command_steps_s: 1500\n");
-  EXPECT_NE(e.find("max_command_steps_s"), std::string::npos) << e;
-
-  e = ErrorOf("spi:\n  mode: 5\n");
-  EXPECT_EQ(common::testing::MissingParts(e, {"robot.yaml:2", "spi.mode"}), "") << e;
-
-  e = ErrorOf("spi: [1, 2]\n");
-  EXPECT_NE(e.find("spi: must be a mapping"), std::string::npos) << e;
-
-  e = ErrorOf("fault: {retry_interval_ticks: 0}\n");
-  EXPECT_NE(e.find("fault.retry_interval_ticks"), std::string::npos) << e;
+  // A bad document and what its message must name.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"spi:\n  device: /dev/x\nmotion:\n  axle_m: -0.05\n", {"robot.yaml:4", "motion.axle_m"}},
+      {"motion:\n  forward_speed_ms: 0.1\n", {"robot.yaml:2", "motion.forward_speed_ms", "unknown key"}},  // typo
+      {"motion:\n  max_command_steps_s: fast\n", {"robot.yaml:2", "'fast'"}},
+      {"motion:\n  max_command_steps_s: 1500\n", {"max_command_steps_s"}},
+      {"spi:\n  mode: 5\n", {"robot.yaml:2", "spi.mode"}},
+      {"spi: [1, 2]\n", {"spi: must be a mapping"}},
+      {"fault: {retry_interval_ticks: 0}\n", {"fault.retry_interval_ticks"}},
+  };
+  for (const auto& [text, parts] : cases) {
+    const std::string e = ErrorOf(text);
+    for (const std::string& part : parts) EXPECT_NE(e.find(part), std::string::npos) << text << "-> " << e;
+  }
 }
 
 TEST(EpuckSpiConfig, MissingFileAndSyntaxErrorsNameTheFile) {

@@ -65,11 +65,7 @@ CameraConfig ParseCameraConfig(const YAML::Node& root, const std::string& file) 
   yaml::Read(file, camera, "camera", "open_kernel_px", c.classifier.open_kernel_px);
   ReadRange(file, camera, "robot", c.classifier.robot);
   ReadRange(file, camera, "boundary", c.classifier.boundary);
-  try {
-    Validate(c);
-  } catch (const std::invalid_argument& e) {
-    yaml::RethrowAtKey(file, root, e);  // e.g. "robot.yaml:9: camera.robot.sat_min_frac = 2: ..."
-  }
+  yaml::ValidateAtKey(file, root, [&] { Validate(c); });  // e.g. "robot.yaml:9: camera.robot.sat_min_frac = 2: ..."
   return c;
 }
 
