@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <initializer_list>
-#include <utility>
+#include <span>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
@@ -46,11 +46,22 @@ void RequireMap(const YAML::Node& n, const Where& w, const std::string& key) {
   if (!n.IsMap()) throw std::invalid_argument(w.Of(n, key) + ": must be a map");
 }
 
-// A map of the fields `fields` names (key, member), each read with `read`;
-// any other key is an error.
+// A key of a sub-map of an entry and the member it fills.
 template <typename T>
-void ReadFields(const YAML::Node& n, const Where& w, const std::string& key,
-                std::initializer_list<std::pair<const char*, T CalibrationEntry::*>> fields,
+using Field = std::pair<const char*, T CalibrationEntry::*>;
+
+// `sd:` and `segments:`.
+constexpr Field<double> kSdFields[] = {{"distance_scale", &CalibrationEntry::distance_scale_sd},
+                                       {"turn_scale", &CalibrationEntry::turn_scale_sd},
+                                       {"curvature_rad_per_m", &CalibrationEntry::curvature_rad_per_m_sd}};
+constexpr Field<int> kSegmentFields[] = {{"straight", &CalibrationEntry::straight_segments},
+                                         {"turn", &CalibrationEntry::turn_segments},
+                                         {"dropped", &CalibrationEntry::dropped_segments}};
+
+// A map of the fields `fields` names, each read with `read`; any other key is
+// an error.
+template <typename T>
+void ReadFields(const YAML::Node& n, const Where& w, const std::string& key, std::span<const Field<T>> fields,
                 T (*read)(const YAML::Node&, const Where&, const std::string&), CalibrationEntry& e) {
   RequireMap(n, w, key);
   for (const auto& kv : n) {
@@ -60,22 +71,6 @@ void ReadFields(const YAML::Node& n, const Where& w, const std::string& key,
     if (field == fields.end()) throw std::invalid_argument(w.Of(kv.first, full) + ": unknown key");
     e.*(field->second) = read(kv.second, w, full);
   }
-}
-
-void ReadSd(const YAML::Node& n, const Where& w, const std::string& key, CalibrationEntry& e) {
-  ReadFields<double>(n, w, key,
-                     {{"distance_scale", &CalibrationEntry::distance_scale_sd},
-                      {"turn_scale", &CalibrationEntry::turn_scale_sd},
-                      {"curvature_rad_per_m", &CalibrationEntry::curvature_rad_per_m_sd}},
-                     Number, e);
-}
-
-void ReadSegments(const YAML::Node& n, const Where& w, const std::string& key, CalibrationEntry& e) {
-  ReadFields<int>(n, w, key,
-                  {{"straight", &CalibrationEntry::straight_segments},
-                   {"turn", &CalibrationEntry::turn_segments},
-                   {"dropped", &CalibrationEntry::dropped_segments}},
-                  Count, e);
 }
 
 CalibrationEntry ReadEntry(const YAML::Node& n, const Where& w, const std::string& key) {
@@ -96,9 +91,9 @@ CalibrationEntry ReadEntry(const YAML::Node& n, const Where& w, const std::strin
       e.calibration.curvature_rad_per_m = Number(v, w, full);
       have_curvature = true;
     } else if (k == "sd") {
-      ReadSd(v, w, full, e);
+      ReadFields<double>(v, w, full, kSdFields, Number, e);
     } else if (k == "segments") {
-      ReadSegments(v, w, full, e);
+      ReadFields<int>(v, w, full, kSegmentFields, Count, e);
     } else if (k == "fitted_from") {
       if (!v.IsSequence()) throw std::invalid_argument(w.Of(v, full) + ": must be a list of log paths");
       for (const auto& f : v) e.fitted_from.push_back(f.as<std::string>());

@@ -26,16 +26,11 @@ std::string LoadError(const std::string& text) {
 
 TEST(CalibrationFile, RoundTripsEveryField) {
   CalibrationFile file;
-  CalibrationEntry t;
-  t.calibration = {0.8012, 1.0031, 0.0123};
-  t.distance_scale_sd = 0.0011;
-  t.turn_scale_sd = 0.002;
-  t.curvature_rad_per_m_sd = 0.003;
-  t.straight_segments = 120;
-  t.turn_segments = 131;
-  t.dropped_segments = 7;
-  t.fitted_from = {"runs/cal/log.db", "runs/odd: name/log.db"};
-  CalibrationEntry e = t;
+  const CalibrationEntry t{.calibration = {0.8012, 1.0031, 0.0123},
+                           .distance_scale_sd = 0.0011, .turn_scale_sd = 0.002, .curvature_rad_per_m_sd = 0.003,
+                           .straight_segments = 120, .turn_segments = 131, .dropped_segments = 7,
+                           .fitted_from = {"runs/cal/log.db", "runs/odd: name/log.db"}};
+  CalibrationEntry e = t;  // the encoder fit adds the wheel geometry
   e.wheel_diameter_left_mm = 41.02;
   e.wheel_diameter_right_mm = 41.13;
   e.wheelbase_mm = 53.21;
