@@ -45,26 +45,20 @@ inline constexpr std::size_t kWords = 25;
 inline constexpr std::size_t kBytes = 2 * kWords;
 using Frame = std::array<uint8_t, kBytes>;  // one direction of one exchange
 
-// Word indices, Linux side (Figure 2-6).
-namespace tx {
-inline constexpr std::size_t kCmd = 0;
-inline constexpr std::size_t kLeftMotor = 1;
-inline constexpr std::size_t kRightMotor = 2;
-inline constexpr std::size_t kLedCmd = 3;
-inline constexpr std::size_t kLedCycle = 4;
-inline constexpr std::size_t kReservedFirst = 5;
-inline constexpr std::size_t kReservedCount = 19;
-inline constexpr std::size_t kDummy = 24;
+// Word indices of the fields in the tables above, in the firmware structs'
+// order: each field starts where the one before it ends, and both layouts
+// fill the 25 words exactly (checked below).
+namespace tx {  // Linux side sends (Figure 2-6)
+inline constexpr std::size_t kCmd = 0, kLeftMotor = 1, kRightMotor = 2, kLedCmd = 3, kLedCycle = 4;
+inline constexpr std::size_t kReservedFirst = kLedCycle + 1, kReservedCount = 19;
+inline constexpr std::size_t kDummy = kReservedFirst + kReservedCount;
 }  // namespace tx
-namespace rx {
-inline constexpr std::size_t kIr = 0;
-inline constexpr std::size_t kAcc = 8;
-inline constexpr std::size_t kMic = 11;
-inline constexpr std::size_t kAmb = 14;
-inline constexpr std::size_t kTacl = 22;
-inline constexpr std::size_t kTacr = 23;
-inline constexpr std::size_t kBatt = 24;
+namespace rx {  // Linux side receives (Figure 2-6's rxbuf)
+inline constexpr std::size_t kIr = 0, kAcc = kIr + 8, kMic = kAcc + 3, kAmb = kMic + 3;
+inline constexpr std::size_t kTacl = kAmb + 8, kTacr = kTacl + 1, kBatt = kTacr + 1;
 }  // namespace rx
+static_assert(tx::kDummy + 1 == kWords, "the command layout must fill the 25 words");
+static_assert(rx::kBatt + 1 == kWords, "the sensor layout must fill the 25 words");
 
 // Bits of the cmd word (struct cmd_t: gcc allocates bit fields from bit 0 on
 // the little-endian ARM board and on the dsPIC).
