@@ -5,10 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <set>
-#include <sstream>
 
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
@@ -465,12 +463,7 @@ TrialSpec Parse(const YAML::Node& root, const std::string& text, const std::stri
 }  // namespace
 
 TrialSpec ParseTrialSpec(const std::string& text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(source_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = ParseSpecYaml(text, source_name);
   try {
     return Parse(root, text, source_name);
   } catch (const SpecError&) {
@@ -480,12 +473,6 @@ TrialSpec ParseTrialSpec(const std::string& text, const std::string& source_name
   }
 }
 
-TrialSpec LoadTrialSpec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(path, 0, 0, "", "cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseTrialSpec(text.str(), path);
-}
+TrialSpec LoadTrialSpec(const std::string& path) { return ParseTrialSpec(ReadSpecFile(path), path); }
 
 }  // namespace swarm::spec

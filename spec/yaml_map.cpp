@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 namespace swarm::spec {
@@ -79,6 +80,22 @@ std::string FormatNumber(double v) {
   s.precision(10);
   s << v;
   return s.str();
+}
+
+std::string ReadSpecFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SpecError(path, 0, 0, "", "cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node ParseSpecYaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+  }
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string path, std::string file)

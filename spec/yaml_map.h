@@ -1,6 +1,7 @@
 // Strict reading of one YAML mapping: typed getters that record which keys were
-// used, so the unknown ones can be reported (with their line) at the end.
-// Internal to the spec loader.
+// used, so the unknown ones can be reported (with their line) at the end; and
+// the file and YAML-syntax prologue every spec reader starts with. For the
+// spec loaders (spec_loader.cpp, the sweep spec in ground_station/sweep).
 #pragma once
 
 #include <cstdint>
@@ -64,5 +65,13 @@ class YamlMap {
 
 // Human form of a number for messages (no trailing zeros).
 std::string FormatNumber(double v);
+
+// The whole text of the spec file `path`. A missing or unreadable file is a
+// SpecError at line 0: "cannot read the file".
+std::string ReadSpecFile(const std::string& path);
+
+// `text` as one YAML document; `file` names it in errors. Bad syntax is a
+// SpecError at the parser's line and column: "YAML syntax error: ...".
+YAML::Node ParseSpecYaml(const std::string& text, const std::string& file);
 
 }  // namespace swarm::spec

@@ -1,7 +1,6 @@
 #include "ground_station/sweep/sweep_spec.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "common/hash.h"
@@ -231,12 +230,7 @@ void ParseThesis(spec::YamlMap& m, const std::string& file, SweepSpec& out) {
 }  // namespace
 
 SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw spec::SpecError(file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = spec::ParseSpecYaml(text, file);
   if (!root.IsMap()) throw spec::SpecError(file, 1, 1, "", "a sweep spec is a trial spec mapping with a sweep: section");
   const YAML::Node section = root["sweep"];
   if (!section) throw spec::SpecError(file, 1, 1, "sweep", "missing required key (the sweep: section)");
@@ -278,12 +272,6 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
   return out;
 }
 
-SweepSpec LoadSweepSpec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw spec::SpecError(path, 0, 0, "", "cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSweepSpec(text.str(), path);
-}
+SweepSpec LoadSweepSpec(const std::string& path) { return ParseSweepSpec(spec::ReadSpecFile(path), path); }
 
 }  // namespace swarm::sweep
