@@ -32,6 +32,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using testing::Pairing;
+using testing::PairingName;
 using testing::Reaper;
 using testing::Spawn;
 using testing::WaitExit;
@@ -277,9 +278,7 @@ TEST(AgentProcess, PipuckBodyAgainstTheFakeEndpointRunsAndStops) {
 
 INSTANTIATE_TEST_SUITE_P(Vendors, AgentEndToEnd,
                          ::testing::Values(Pairing{"cyclonedds", "fastdds", 40}, Pairing{"fastdds", "cyclonedds", 41}),
-                         [](const auto& info) {
-                           return std::string(info.param.agent_vendor) + "_agent_" + info.param.test_vendor + "_test";
-                         });
+                         PairingName);
 
 }  // namespace
 }  // namespace swarm::agent

@@ -42,6 +42,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using testing::Pairing;
+using testing::PairingName;
 using testing::Reaper;
 using testing::Spawn;
 using testing::WaitExit;
@@ -229,9 +230,7 @@ TEST_P(MixedTrialEndToEnd, TelemetryIrIsHardwarePlusOwnVirtualIr) {
 
 INSTANTIATE_TEST_SUITE_P(Vendors, MixedTrialEndToEnd,
                          ::testing::Values(Pairing{"cyclonedds", "fastdds", 130}, Pairing{"fastdds", "cyclonedds", 131}),
-                         [](const auto& info) {
-                           return std::string(info.param.agent_vendor) + "_agent_" + info.param.test_vendor + "_test";
-                         });
+                         PairingName);
 
 // ---------------------------------------------------------------------------
 // epuck_calibrate_camera (the calibration tool: it reads image files, so it

@@ -15,6 +15,8 @@
 #include <mutex>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "common/child_process.h"
 #include "swarm_dds/participant.h"
 
@@ -87,5 +89,10 @@ struct Pairing {
 };
 // Stable ctest names (gtest would print the bytes of the pointers).
 inline void PrintTo(const Pairing& p, std::ostream* os) { *os << p.agent_vendor << "/" << p.test_vendor << "/" << p.domain; }
+// The test-name suffix of a pairing, for INSTANTIATE_TEST_SUITE_P:
+// "cyclonedds_agent_fastdds_test".
+inline std::string PairingName(const ::testing::TestParamInfo<Pairing>& info) {
+  return std::string(info.param.agent_vendor) + "_agent_" + info.param.test_vendor + "_test";
+}
 
 }  // namespace swarm::agent::testing
