@@ -1,14 +1,16 @@
 // Test-only helpers shared by every folder's tests: a fresh temporary
 // directory, the message of an exception and an assertion on it, the parts a
-// text lacks.
+// text lacks, polling a condition with a deadline.
 #pragma once
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -55,6 +57,18 @@ template <typename E, typename F>
     return ::testing::AssertionFailure() << "threw \"" << e.what() << "\", without \"" << part << "\"";
   }
   return ::testing::AssertionFailure() << "threw nothing (expected \"" << part << "\")";
+}
+
+// Polls `done()` every 20 ms until it holds (true), or false once `timeout`
+// has passed. For conditions nothing signals (DDS matching, files appearing).
+template <typename Done>
+bool PollUntil(Done done, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
 }
 
 }  // namespace swarm::common::testing

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "robot_agent/body/replay_body.h"
+#include "common/test_util.h"
 #include "robot_agent/agent/e2e_test_util.h"
 #include "robot_agent/controller/controller.h"
 #include "swarm_dds/participant.h"
@@ -31,6 +32,7 @@ namespace swarm::agent {
 namespace {
 
 using namespace std::chrono_literals;
+using testing::JoinAsTest;
 using testing::Pairing;
 using testing::PairingName;
 using testing::Reaper;
@@ -48,27 +50,17 @@ using testing::Observer;
 // publishes and the swarm/trial writer, on one vendor and domain.
 struct TestStation {
   TestStation(dds::Vendor vendor, int domain)
-      : participant(Create(vendor, domain)),
+      : participant(JoinAsTest(vendor, domain, "agent_e2e_test")),
         status(*participant, Collect(o, &Observer::status)),
         telemetry(*participant, Collect(o, &Observer::telemetry)),
         events(*participant, Collect(o, &Observer::events)),
         trial(*participant) {}
-  static std::unique_ptr<dds::Participant> Create(dds::Vendor vendor, int domain) {
-    dds::ParticipantOptions opts;
-    opts.vendor = vendor;
-    opts.domain_id = domain;
-    opts.name = "agent_e2e_test";
-    return dds::Participant::Create(opts);
-  }
   // Waits until the agent's writers and its trial reader are matched with
   // ours (events are volatile: only matched readers get them).
   bool WaitMatched(std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (events.MatchedWriters() < 1 || telemetry.MatchedWriters() < 1 || trial.MatchedReaders() < 1) {
-      if (std::chrono::steady_clock::now() >= end) return false;
-      std::this_thread::sleep_for(20ms);
-    }
-    return true;
+    return common::testing::PollUntil(
+        [&] { return events.MatchedWriters() >= 1 && telemetry.MatchedWriters() >= 1 && trial.MatchedReaders() >= 1; },
+        timeout);
   }
   static wire::TrialCommand Command(const std::string& trial_id, wire::TrialAction action, uint32_t seq,
                                     std::vector<std::string> robots) {

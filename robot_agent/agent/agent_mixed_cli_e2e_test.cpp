@@ -29,6 +29,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/test_util.h"
 #include "robot_agent/agent/e2e_test_util.h"
 #include "robot_agent/camera/camera_config.h"
 #include "robot_agent/camera/synthetic_frames.h"
@@ -93,19 +94,11 @@ constexpr Ir kCombined{110, 20, 35, 40, 50, 60, 70, 81};         // CombineIr(kH
 using Observed = testing::Observer;
 using testing::Collect;
 
-std::unique_ptr<dds::Participant> MakeParticipant(const std::string& vendor, int domain) {
-  dds::ParticipantOptions opts;
-  opts.vendor = dds::ParseVendor(vendor);
-  opts.domain_id = domain;
-  opts.name = "agent_mixed_e2e_test";
-  return dds::Participant::Create(opts);
-}
-
 // The ground station (trial writer, status and telemetry readers) and the
 // sim world (sim/virtual_ir writer) of a mixed trial, on one participant.
 struct MixedStation {
   MixedStation(const std::string& vendor, int domain)
-      : participant(MakeParticipant(vendor, domain)),
+      : participant(testing::JoinAsTest(dds::ParseVendor(vendor), domain, "agent_mixed_e2e_test")),
         status(*participant, Collect(o, &Observed::status)),
         telemetry(*participant, Collect(o, &Observed::telemetry)),
         trial(*participant),
@@ -113,12 +106,9 @@ struct MixedStation {
   ~MixedStation() { StopVirtualIr(); }
 
   bool WaitMatched(std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (telemetry.MatchedWriters() < 1 || trial.MatchedReaders() < 1 || virtual_ir.MatchedReaders() < 1) {
-      if (std::chrono::steady_clock::now() >= end) return false;
-      std::this_thread::sleep_for(20ms);
-    }
-    return true;
+    return common::testing::PollUntil(
+        [&] { return telemetry.MatchedWriters() >= 1 && trial.MatchedReaders() >= 1 && virtual_ir.MatchedReaders() >= 1; },
+        timeout);
   }
   // Publishes, every 10 ms like the sim's tick, the virtual IR for the
   // agent's robot and for another robot.

@@ -13,6 +13,7 @@
 #include <thread>
 #include <condition_variable>
 #include <mutex>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,15 @@ struct Reaper {
     return code;
   }
 };
+
+// The test's own participant (the ground-station side) on `vendor` and `domain`.
+inline std::unique_ptr<dds::Participant> JoinAsTest(dds::Vendor vendor, int domain, const std::string& name) {
+  dds::ParticipantOptions opts;
+  opts.vendor = vendor;
+  opts.domain_id = domain;
+  opts.name = name;
+  return dds::Participant::Create(opts);
+}
 
 // One vendor pairing of a cross-vendor test, on its own DDS domain.
 struct Pairing {
