@@ -7,6 +7,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/log/schema.sql SWARM_LOG_SCHEMA_SQL)
 configure_file(log/schema_sql.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/log/schema_sql.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS log/schema.sql)
 
+add_subdirectory(subcommand)  # the interface of swarm-gs's subcommands
 add_subdirectory(report)
 add_subdirectory(dashboard)
 
@@ -46,8 +47,8 @@ add_subdirectory(sweep)      # `swarm-gs sweep`: parameter sweeps (experiments/)
 
 add_executable(swarm-gs cli/swarm_gs_main.cpp cli/record_command.cpp)
 target_compile_options(swarm-gs PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common swarm_dds_cli swarm_dashboard swarm_calibrate
-                      swarm_keys swarm_export swarm_sweep)
+target_link_libraries(swarm-gs PRIVATE swarm_orchestrator swarm_common swarm_dds_cli swarm_subcommand swarm_dashboard
+                      swarm_calibrate swarm_keys swarm_export swarm_sweep)
 
 # --- tests ---------------------------------------------------------------------
 # DDS tests use domains 80-99 and 120-123, one per test.

@@ -10,21 +10,22 @@
 
 namespace swarm::calibrate {
 
-CalibrateCommand::CalibrateCommand(CLI::App& app) {
-  sub_ = app.add_subcommand("calibrate", "Fit each robot's odometry from recorded trials (truth vs dead reckoning)");
-  sub_->add_option("LOG", args_.logs, "trial logs (log.db) with motion-capture truth")
+namespace {
+
+void AddOptions(CLI::App& sub, CalibrateArgs& args) {
+  sub.add_option("LOG", args.logs, "trial logs (log.db) with motion-capture truth")
       ->required()
       ->check(CLI::ExistingFile);
-  sub_->add_option("-o,--out", args_.out, "calibration file to write")->capture_default_str();
-  sub_->add_option("--robot", args_.robots, "fit only this robot id (repeatable)");
+  sub.add_option("-o,--out", args.out, "calibration file to write")->capture_default_str();
+  sub.add_option("--robot", args.robots, "fit only this robot id (repeatable)");
 }
 
-bool CalibrateCommand::parsed() const { return sub_->parsed(); }
+}  // namespace
 
-int CalibrateCommand::Run() { return RunCalibrateCommand(args_); }
-
-std::unique_ptr<CalibrateCommand> AddCalibrateCommand(CLI::App& app) {
-  return std::make_unique<CalibrateCommand>(app);
+std::unique_ptr<cli::Subcommand> AddCalibrateCommand(CLI::App& app) {
+  return cli::MakeSubcommand<CalibrateArgs>(
+      app, "calibrate", "Fit each robot's odometry from recorded trials (truth vs dead reckoning)", AddOptions,
+      RunCalibrateCommand);
 }
 
 int RunCalibrateCommand(const CalibrateArgs& args) {

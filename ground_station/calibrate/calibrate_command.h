@@ -13,9 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
+#include "ground_station/subcommand/subcommand.h"
 
 namespace swarm::calibrate {
 
@@ -25,18 +23,8 @@ struct CalibrateArgs {
   std::vector<std::string> robots;
 };
 
-class CalibrateCommand {
- public:
-  explicit CalibrateCommand(CLI::App& app);  // registers "calibrate" on `app`
-  bool parsed() const;
-  int Run();
-
- private:
-  CLI::App* sub_ = nullptr;
-  CalibrateArgs args_;
-};
-
-std::unique_ptr<CalibrateCommand> AddCalibrateCommand(CLI::App& app);
+// Registers "calibrate" on `app`; its Run() is RunCalibrateCommand.
+std::unique_ptr<cli::Subcommand> AddCalibrateCommand(CLI::App& app);
 
 int RunCalibrateCommand(const CalibrateArgs& args);
 

@@ -43,6 +43,7 @@
 #include "ground_station/recorder/recorder.h"
 #include "spec/controller_params_io.h"
 #include "spec/spec_loader.h"
+#include "ground_station/subcommand/subcommand.h"
 #include "ground_station/sweep/sweep_command.h"
 #include "swarm_dds/participant.h"
 
@@ -94,7 +95,8 @@ struct RunArgs {
   dashboard::RunDashboardOptions dashboard;  // the live dashboard beside the trial
 };
 
-int Run(const CLI::App& sub, RunArgs& a) {
+int RunFromSpec(const CLI::App& sub, const RunArgs& a) {
+  common::SetupLogging("swarm-gs", a.dds.log_level);
   spec::TrialSpec spec;
   try {
     spec = spec::LoadTrialSpec(a.spec_path);
@@ -146,7 +148,8 @@ void PrintAgents(const std::vector<orchestrator::AgentRecord>& agents) {
   std::fflush(stdout);
 }
 
-int Agents(AgentsArgs& a) {
+int Agents(const AgentsArgs& a) {
+  common::SetupLogging("swarm-gs", a.dds.log_level);
   auto participant = Join(a.dds);
   orchestrator::AgentDirectory directory;
   recorder::RecorderObservers obs;
@@ -173,7 +176,8 @@ struct EchoArgs {
   double timeout_s = 0;
 };
 
-int Echo(EchoArgs& a) {
+int Echo(const EchoArgs& a) {
+  common::SetupLogging("swarm-gs", a.dds.log_level);
   auto participant = Join(a.dds);
   std::mutex out_mutex;
   std::atomic<int64_t> printed{0};
@@ -213,6 +217,12 @@ int Echo(EchoArgs& a) {
   return a.count > 0 && printed.load() < a.count ? orchestrator::kExitError : orchestrator::kExitOk;
 }
 
+// --- record: cli/record_command.h --------------------------------------------------
+int Record(const cli::RecordArgs& a) {
+  common::SetupLogging("swarm-gs", a.dds.log_level);
+  return cli::Record(a);
+}
+
 // --- report ----------------------------------------------------------------------
 struct ReportArgs {
   std::string log_level = "info";
@@ -221,7 +231,8 @@ struct ReportArgs {
   bool no_figures = false;
 };
 
-int Report(ReportArgs& a) {
+int Report(const ReportArgs& a) {
+  common::SetupLogging("swarm-gs", a.log_level);
   try {
     const orchestrator::ReportOutcome r = orchestrator::ReportFromLog({a.log_path, a.out, !a.no_figures});
     report::PrintSummaryTable(std::cout, r.analysis, r.info);
@@ -233,66 +244,90 @@ int Report(ReportArgs& a) {
   }
 }
 
-// The subcommands with their options; main() dispatches to them.
-CLI::App* AddRunCommand(CLI::App& app, RunArgs& run) {
-  CLI::App* run_cmd = app.add_subcommand("run", "Run a whole trial from a spec: agents, sim stand-ins, record, report");
-  run_cmd->add_option("SPEC", run.spec_path, "trial spec YAML (schema: ground_station/README.md)")
+// The subcommands' options.
+void AddRunOptions(CLI::App& sub, RunArgs& run) {
+  sub.add_option("SPEC", run.spec_path, "trial spec YAML (schema: ground_station/README.md)")
       ->required()
       ->check(CLI::ExistingFile);
-  common::AddDdsCliOptions(*run_cmd, run.dds);
-  run_cmd->add_option("--runs-dir", run.runs_dir, "where runs/<trial id>/ goes")->capture_default_str();
-  run_cmd->add_option("--trial-id", run.trial_id, "trial id (default <spec trial>-<UTC time>)");
-  run_cmd->add_option("--sim-agents", run.sim_agents, "sim_agents executable (default: build tree, $SWARM_SIM_AGENTS, PATH)");
-  run_cmd->add_flag("--no-report", run.no_report, "do not write the report at the end");
-  run_cmd->add_flag("--no-figures", run.no_figures, "report without PNG figures");
-  run_cmd->add_flag("--check", run.check, "only validate the spec and exit");
-  dashboard::AddRunDashboardOptions(*run_cmd, run.dashboard);
-  return run_cmd;
+  common::AddDdsCliOptions(sub, run.dds);
+  sub.add_option("--runs-dir", run.runs_dir, "where runs/<trial id>/ goes")->capture_default_str();
+  sub.add_option("--trial-id", run.trial_id, "trial id (default <spec trial>-<UTC time>)");
+  sub.add_option("--sim-agents", run.sim_agents, "sim_agents executable (default: build tree, $SWARM_SIM_AGENTS, PATH)");
+  sub.add_flag("--no-report", run.no_report, "do not write the report at the end");
+  sub.add_flag("--no-figures", run.no_figures, "report without PNG figures");
+  sub.add_flag("--check", run.check, "only validate the spec and exit");
+  dashboard::AddRunDashboardOptions(sub, run.dashboard);
 }
 
-CLI::App* AddAgentsCommand(CLI::App& app, AgentsArgs& agents) {
-  CLI::App* agents_cmd = app.add_subcommand("agents", "List the agents on the wire: id, kind, vendor, state, last seen");
-  common::AddDdsCliOptions(*agents_cmd, agents.dds);
-  agents_cmd->add_option("--wait", agents.wait_s, "seconds to listen before printing (refresh period with --watch)")
+void AddAgentsOptions(CLI::App& sub, AgentsArgs& agents) {
+  common::AddDdsCliOptions(sub, agents.dds);
+  sub.add_option("--wait", agents.wait_s, "seconds to listen before printing (refresh period with --watch)")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
-  agents_cmd->add_flag("--watch", agents.watch, "keep printing until Ctrl-C");
-  return agents_cmd;
+  sub.add_flag("--watch", agents.watch, "keep printing until Ctrl-C");
 }
 
-CLI::App* AddEchoCommand(CLI::App& app, EchoArgs& echo) {
-  CLI::App* echo_cmd = app.add_subcommand("echo", "Print the samples of one topic as JSON lines");
-  echo_cmd->add_option("TOPIC", echo.topic, "swarm/trial, swarm/status, swarm/telemetry, swarm/events, mocap/pose, sim/virtual_ir")
+void AddEchoOptions(CLI::App& sub, EchoArgs& echo) {
+  sub.add_option("TOPIC", echo.topic, "swarm/trial, swarm/status, swarm/telemetry, swarm/events, mocap/pose, sim/virtual_ir")
       ->required();
-  common::AddDdsCliOptions(*echo_cmd, echo.dds);
-  echo_cmd->add_option("-n,--count", echo.count, "exit after N samples (exit 1 if fewer arrive before --timeout)")
+  common::AddDdsCliOptions(sub, echo.dds);
+  sub.add_option("-n,--count", echo.count, "exit after N samples (exit 1 if fewer arrive before --timeout)")
       ->check(CLI::NonNegativeNumber);
-  echo_cmd->add_option("--timeout", echo.timeout_s, "exit after S seconds (0 = until Ctrl-C)")->check(CLI::NonNegativeNumber);
-  return echo_cmd;
+  sub.add_option("--timeout", echo.timeout_s, "exit after S seconds (0 = until Ctrl-C)")->check(CLI::NonNegativeNumber);
 }
 
-CLI::App* AddRecordCommand(CLI::App& app, cli::RecordArgs& record) {
-  CLI::App* record_cmd = app.add_subcommand("record", "Record every topic of a trial started elsewhere into a log");
-  common::AddDdsCliOptions(*record_cmd, record.dds);
-  record_cmd->add_option("-o,--out", record.out, "log file (default runs/record-<UTC time>/log.db)");
-  record_cmd->add_option("--spec", record.spec_path, "the trial's spec: arena and slots for the report")
+void AddRecordOptions(CLI::App& sub, cli::RecordArgs& record) {
+  common::AddDdsCliOptions(sub, record.dds);
+  sub.add_option("-o,--out", record.out, "log file (default runs/record-<UTC time>/log.db)");
+  sub.add_option("--spec", record.spec_path, "the trial's spec: arena and slots for the report")
       ->check(CLI::ExistingFile);
-  record_cmd->add_option("--trial", record.trial_id,
-                         "trial id to follow (default: the resumed log's, the first command's, or the first running)");
-  record_cmd->add_flag("--resume", record.resume,
-                       "continue the log -o (same trial; events it already has are not written again)");
-  record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (0 = no limit)")->check(CLI::NonNegativeNumber);
-  record_cmd->add_flag("!--no-stop", record.until_stop, "keep recording after the trial's STOP (until Ctrl-C)");
-  return record_cmd;
+  sub.add_option("--trial", record.trial_id,
+                 "trial id to follow (default: the resumed log's, the first command's, or the first running)");
+  sub.add_flag("--resume", record.resume,
+               "continue the log -o (same trial; events it already has are not written again)");
+  sub.add_option("--duration", record.duration_s, "stop after S seconds (0 = no limit)")->check(CLI::NonNegativeNumber);
+  sub.add_flag("!--no-stop", record.until_stop, "keep recording after the trial's STOP (until Ctrl-C)");
 }
 
-CLI::App* AddReportCommand(CLI::App& app, ReportArgs& rep) {
-  CLI::App* report_cmd = app.add_subcommand("report", "Analyse a log and write its report (works on a growing log)");
-  report_cmd->add_option("LOG", rep.log_path, "trial log (log.db)")->required()->check(CLI::ExistingFile);
-  report_cmd->add_option("-o,--out", rep.out, "report directory (default: the log's directory)");
-  report_cmd->add_flag("--no-figures", rep.no_figures, "skip the PNG figures");
-  common::AddLogLevelOption(*report_cmd, rep.log_level);
-  return report_cmd;
+void AddReportOptions(CLI::App& sub, ReportArgs& rep) {
+  sub.add_option("LOG", rep.log_path, "trial log (log.db)")->required()->check(CLI::ExistingFile);
+  sub.add_option("-o,--out", rep.out, "report directory (default: the log's directory)");
+  sub.add_flag("--no-figures", rep.no_figures, "skip the PNG figures");
+  common::AddLogLevelOption(sub, rep.log_level);
+}
+
+// `run` needs its parsed subcommand (which DDS flags were given), so it is a
+// Subcommand of its own rather than an ArgsSubcommand.
+class RunCommand final : public cli::Subcommand {
+ public:
+  explicit RunCommand(CLI::App& app)
+      : Subcommand(app, "run", "Run a whole trial from a spec: agents, sim stand-ins, record, report") {
+    AddRunOptions(sub(), args_);
+  }
+  int Run() override { return RunFromSpec(sub(), args_); }
+
+ private:
+  RunArgs args_;
+};
+
+// Every subcommand of swarm-gs, in the order --help lists them.
+cli::Subcommands AddSubcommands(CLI::App& app) {
+  cli::Subcommands commands;
+  commands.push_back(std::make_unique<RunCommand>(app));
+  commands.push_back(cli::MakeSubcommand<AgentsArgs>(
+      app, "agents", "List the agents on the wire: id, kind, vendor, state, last seen", AddAgentsOptions, Agents));
+  commands.push_back(
+      cli::MakeSubcommand<EchoArgs>(app, "echo", "Print the samples of one topic as JSON lines", AddEchoOptions, Echo));
+  commands.push_back(cli::MakeSubcommand<cli::RecordArgs>(
+      app, "record", "Record every topic of a trial started elsewhere into a log", AddRecordOptions, Record));
+  commands.push_back(cli::MakeSubcommand<ReportArgs>(
+      app, "report", "Analyse a log and write its report (works on a growing log)", AddReportOptions, Report));
+  commands.push_back(sweep::AddSweepCommand(app));          // experiments (ground_station/sweep)
+  commands.push_back(dashboard::AddDashboardCommand(app));  // ground_station/dashboard
+  commands.push_back(exporter::AddExportCommand(app));      // ground_station/export (MCAP)
+  commands.push_back(calibrate::AddCalibrateCommand(app));  // ground_station/calibrate
+  commands.push_back(keys::AddKeysCommand(app));            // ground_station/keys
+  return commands;
 }
 
 }  // namespace
@@ -303,22 +338,7 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 ok, 1 runtime error, 2 usage, 3 invalid spec, 4 agents refused (real slot missing,\n"
       "id claimed twice, agent FAULT), 5 sim_agents failed, 130 interrupted (trial still stopped and reported).");
-
-  RunArgs run;
-  AgentsArgs agents;
-  EchoArgs echo;
-  cli::RecordArgs record;
-  ReportArgs rep;
-  CLI::App* run_cmd = AddRunCommand(app, run);
-  CLI::App* agents_cmd = AddAgentsCommand(app, agents);
-  CLI::App* echo_cmd = AddEchoCommand(app, echo);
-  CLI::App* record_cmd = AddRecordCommand(app, record);
-  CLI::App* report_cmd = AddReportCommand(app, rep);
-  const auto sweep_cmd = sweep::AddSweepCommand(app);  // experiments (ground_station/sweep)
-  const auto dashboard_cmd = dashboard::AddDashboardCommand(app);  // ground_station/dashboard
-  const auto export_cmd = exporter::AddExportCommand(app);          // ground_station/export (MCAP)
-  const auto calibrate_cmd = calibrate::AddCalibrateCommand(app);  // ground_station/calibrate
-  const auto keys_cmd = keys::AddKeysCommand(app);                  // ground_station/keys
+  const cli::Subcommands commands = AddSubcommands(app);
 
   try {
     app.parse(argc, argv);
@@ -328,34 +348,7 @@ int main(int argc, char** argv) {
   }
   common::InstallStopSignals();
   try {
-    if (*run_cmd) {
-      common::SetupLogging("swarm-gs", run.dds.log_level);
-      return Run(*run_cmd, run);
-    }
-    if (*agents_cmd) {
-      common::SetupLogging("swarm-gs", agents.dds.log_level);
-      return Agents(agents);
-    }
-    if (*echo_cmd) {
-      common::SetupLogging("swarm-gs", echo.dds.log_level);
-      return Echo(echo);
-    }
-    if (*record_cmd) {
-      common::SetupLogging("swarm-gs", record.dds.log_level);
-      return cli::Record(record);
-    }
-    if (*report_cmd) {
-      common::SetupLogging("swarm-gs", rep.log_level);
-      return Report(rep);
-    }
-    if (sweep_cmd->parsed()) return sweep_cmd->Run();
-    if (export_cmd->parsed()) return export_cmd->Run();
-    if (calibrate_cmd->parsed()) return calibrate_cmd->Run();
-    if (keys_cmd->parsed()) return keys_cmd->Run();
-    if (dashboard_cmd->parsed()) {
-      common::SetupLogging("swarm-gs", "info");
-      return dashboard_cmd->Run([] { return common::StopRequested(); });
-    }
+    if (cli::Subcommand* command = cli::FindParsed(commands)) return command->Run();
   } catch (const std::exception& e) {
     std::cerr << "swarm-gs: " << e.what() << "\n";
     return orchestrator::kExitError;

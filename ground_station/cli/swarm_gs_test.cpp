@@ -45,7 +45,8 @@ TEST(SwarmGs, EverySubcommandHasHelp) {
   EXPECT_EQ(RunGs("--help", &out), 0);
   EXPECT_NE(out.find("Exit codes"), std::string::npos) << out;
   for (const char* sub : {"run", "agents", "echo", "record", "report", "sweep", "sweep merge", "sweep submit",
-                          "sweep status", "export"}) {
+                          "sweep status", "sweep single-trials", "dashboard", "export", "calibrate", "keys init",
+                          "keys add", "keys list", "keys revoke"}) {
     EXPECT_EQ(RunGs(std::string(sub) + " --help", &out), 0) << sub;
     EXPECT_NE(out.find("--"), std::string::npos) << sub << ": " << out;
   }

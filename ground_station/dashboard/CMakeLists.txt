@@ -55,8 +55,8 @@ add_library(swarm_dashboard
 )
 target_compile_options(swarm_dashboard PRIVATE ${SWARM_WARNINGS})
 target_link_libraries(swarm_dashboard
-  PUBLIC swarm_analysis swarm_log
-  PRIVATE swarm_json swarm_sim PkgConfig::HTTPLIB spdlog::spdlog CLI11::CLI11 Threads::Threads)
+  PUBLIC swarm_analysis swarm_log swarm_subcommand
+  PRIVATE swarm_common swarm_json swarm_sim PkgConfig::HTTPLIB spdlog::spdlog CLI11::CLI11 Threads::Threads)
 
 add_executable(swarm-dashboard dashboard_main.cpp)
 target_compile_options(swarm-dashboard PRIVATE ${SWARM_WARNINGS})

@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <thread>
 
+#include "common/logging.h"
+#include "common/signals.h"
+
 namespace swarm::dashboard {
 
 void AddDashboardOptions(CLI::App& command, DashboardOptions& options) {
@@ -41,15 +44,13 @@ int RunDashboard(const DashboardOptions& options, const std::function<bool()>& s
   return 0;
 }
 
-DashboardCommand::DashboardCommand(CLI::App& app) {
-  command_ = app.add_subcommand("dashboard", "Serve the web dashboard of a live or finished trial log");
-  AddDashboardOptions(*command_, options_);
-}
-
-bool DashboardCommand::parsed() const { return command_->parsed(); }
-
-std::unique_ptr<DashboardCommand> AddDashboardCommand(CLI::App& app) {
-  return std::make_unique<DashboardCommand>(app);
+std::unique_ptr<cli::Subcommand> AddDashboardCommand(CLI::App& app) {
+  return cli::MakeSubcommand<DashboardOptions>(
+      app, "dashboard", "Serve the web dashboard of a live or finished trial log", AddDashboardOptions,
+      [](const DashboardOptions& options) {
+        common::SetupLogging("swarm-gs", "info");
+        return RunDashboard(options, [] { return common::StopRequested(); });
+      });
 }
 
 }  // namespace swarm::dashboard

@@ -2,10 +2,10 @@
 // (the dashboard that `swarm-gs run` starts is dashboard_run_observer.h).
 //
 // swarm-gs registers the subcommand with AddDashboardCommand(app) and, after
-// parsing, `if (cmd->parsed()) return cmd->Run(common::StopRequested);`. The
-// standalone swarm-dashboard binary (dashboard_main.cpp) is the same command.
-// Either serves the log until `stop_requested()` and prints the URL on stdout
-// once listening: "dashboard: http://127.0.0.1:8080/".
+// parsing, `if (cmd->parsed()) return cmd->Run();`. The standalone
+// swarm-dashboard binary (dashboard_main.cpp) is the same command. Either
+// serves the log until a stop is requested and prints the URL on stdout once
+// listening: "dashboard: http://127.0.0.1:8080/".
 #pragma once
 
 #include <functional>
@@ -13,10 +13,7 @@
 #include <string>
 
 #include "ground_station/dashboard/dashboard_server.h"
-
-namespace CLI {
-class App;
-}
+#include "ground_station/subcommand/subcommand.h"
 
 namespace swarm::dashboard {
 
@@ -28,16 +25,8 @@ void AddDashboardOptions(CLI::App& command, DashboardOptions& options);
 // be opened or the address not bound.
 int RunDashboard(const DashboardOptions& options, const std::function<bool()>& stop_requested);
 
-class DashboardCommand {
- public:
-  explicit DashboardCommand(CLI::App& app);  // adds the `dashboard` subcommand
-  bool parsed() const;
-  int Run(const std::function<bool()>& stop_requested) const { return RunDashboard(options_, stop_requested); }
-
- private:
-  CLI::App* command_ = nullptr;
-  DashboardOptions options_;
-};
-std::unique_ptr<DashboardCommand> AddDashboardCommand(CLI::App& app);
+// Registers "dashboard" on `app`; its Run() sets up logging (as swarm-gs, at
+// info) and serves until common::StopRequested().
+std::unique_ptr<cli::Subcommand> AddDashboardCommand(CLI::App& app);
 
 }  // namespace swarm::dashboard

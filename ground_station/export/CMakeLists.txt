@@ -6,7 +6,7 @@ target_compile_options(swarm_export PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(swarm_export PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(swarm_export
-  PUBLIC swarm_log swarm_analysis
+  PUBLIC swarm_log swarm_analysis swarm_subcommand
   PRIVATE swarm_orchestrator swarm_json swarm_common CLI11::CLI11 SQLite::SQLite3)
 
 # The export test: a short simulated trial's log (dashboard_testlog --source

@@ -69,30 +69,29 @@ int RunNode(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
-}  // namespace
-
-ExportCommand::ExportCommand(CLI::App& app) {
-  sub_ = app.add_subcommand("export", "Export a trial log as MCAP (Foxglove, Lichtblick, PlotJuggler)");
-  sub_->add_option("LOG", args_.log_path, "trial log (runs/<trial>/log.db)")->required();
-  sub_->add_option("--mcap", args_.mcap_path, "output .mcap file")->required();
-  sub_->add_option("--topics", args_.topics,
-                   "only these channels, comma-separated (e.g. swarm/telemetry,/tf,/robots/*); default: all");
-  sub_->add_option("--from-s", args_.from_s, "start of the trial-time window, s")->check(CLI::NonNegativeNumber);
-  sub_->add_option("--to-s", args_.to_s, "end of the trial-time window, s")->check(CLI::NonNegativeNumber);
-  sub_->add_option("--grid-period-s", args_.grid_period_s, "coverage map snapshot spacing, s")
+void AddOptions(CLI::App& sub, ExportArgs& args) {
+  sub.add_option("LOG", args.log_path, "trial log (runs/<trial>/log.db)")->required();
+  sub.add_option("--mcap", args.mcap_path, "output .mcap file")->required();
+  sub.add_option("--topics", args.topics,
+                 "only these channels, comma-separated (e.g. swarm/telemetry,/tf,/robots/*); default: all");
+  sub.add_option("--from-s", args.from_s, "start of the trial-time window, s")->check(CLI::NonNegativeNumber);
+  sub.add_option("--to-s", args.to_s, "end of the trial-time window, s")->check(CLI::NonNegativeNumber);
+  sub.add_option("--grid-period-s", args.grid_period_s, "coverage map snapshot spacing, s")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sub_->add_flag("--no-progress", args_.no_progress, "no progress bar on stderr");
+  sub.add_flag("--no-progress", args.no_progress, "no progress bar on stderr");
 }
 
-bool ExportCommand::parsed() const { return sub_->parsed(); }
+}  // namespace
 
-int ExportCommand::Run() {
-  common::InstallStopSignals();
-  return RunExportCommand(args_);
+std::unique_ptr<cli::Subcommand> AddExportCommand(CLI::App& app) {
+  return cli::MakeSubcommand<ExportArgs>(
+      app, "export", "Export a trial log as MCAP (Foxglove, Lichtblick, PlotJuggler)", AddOptions,
+      [](const ExportArgs& args) {
+        common::InstallStopSignals();
+        return RunExportCommand(args);
+      });
 }
-
-std::unique_ptr<ExportCommand> AddExportCommand(CLI::App& app) { return std::make_unique<ExportCommand>(app); }
 
 int RunExportCommand(const ExportArgs& args) {
   if (args.from_s >= 0 && args.to_s >= 0 && args.to_s < args.from_s) {

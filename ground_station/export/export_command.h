@@ -14,9 +14,7 @@
 #include <memory>
 #include <string>
 
-namespace CLI {
-class App;
-}
+#include "ground_station/subcommand/subcommand.h"
 
 namespace swarm::exporter {
 
@@ -30,18 +28,9 @@ struct ExportArgs {
   bool no_progress = false;
 };
 
-class ExportCommand {
- public:
-  explicit ExportCommand(CLI::App& app);
-  bool parsed() const;
-  int Run();
-
- private:
-  CLI::App* sub_ = nullptr;
-  ExportArgs args_;
-};
-
-std::unique_ptr<ExportCommand> AddExportCommand(CLI::App& app);
+// Registers "export" on `app`; its Run() installs the stop signals and runs
+// RunExportCommand.
+std::unique_ptr<cli::Subcommand> AddExportCommand(CLI::App& app);
 
 int RunExportCommand(const ExportArgs& args);
 

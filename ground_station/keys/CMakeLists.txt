@@ -2,7 +2,7 @@
 find_package(OpenSSL REQUIRED)
 add_library(swarm_keys keys.cpp keys_command.cpp)
 target_compile_options(swarm_keys PRIVATE ${SWARM_WARNINGS})
-target_link_libraries(swarm_keys PUBLIC swarm_dds PRIVATE OpenSSL::Crypto CLI11::CLI11)
+target_link_libraries(swarm_keys PUBLIC swarm_dds swarm_subcommand PRIVATE OpenSSL::Crypto CLI11::CLI11)
 
 # The keys, and secured participants on loopback (both vendors and across):
 # DDS domains 140-150. Secured trials end to end are in ground_station_test

@@ -10,35 +10,12 @@
 #pragma once
 
 #include <memory>
-#include <string>
 
-#include "ground_station/keys/keys.h"
-
-namespace CLI {
-class App;
-}
+#include "ground_station/subcommand/subcommand.h"
 
 namespace swarm::keys {
 
-class KeysCommand {
- public:
-  explicit KeysCommand(CLI::App& app);  // registers "keys" on `app`
-  bool parsed() const;
-  int Run();
-
- private:
-  CLI::App* sub_ = nullptr;
-  CLI::App* init_ = nullptr;
-  CLI::App* add_ = nullptr;
-  CLI::App* list_ = nullptr;
-  CLI::App* revoke_ = nullptr;
-  std::string dir_;
-  std::string name_;
-  std::string role_;
-  int days_ = 0;  // 0: the default of init (CA) or add (identity)
-  std::string streams_ = "authenticated";
-};
-
-std::unique_ptr<KeysCommand> AddKeysCommand(CLI::App& app);
+// Registers "keys" and its init/add/list/revoke on `app`.
+std::unique_ptr<cli::Subcommand> AddKeysCommand(CLI::App& app);
 
 }  // namespace swarm::keys

@@ -18,7 +18,7 @@ add_library(swarm_sweep STATIC
 target_compile_options(swarm_sweep PRIVATE ${SWARM_WARNINGS})
 target_include_directories(swarm_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_sweep
-  PUBLIC swarm_spec swarm_analysis swarm_sim yaml-cpp
+  PUBLIC swarm_spec swarm_analysis swarm_sim swarm_subcommand yaml-cpp
   PRIVATE swarm_report swarm_build_version swarm_common swarm::opencv CLI11::CLI11 Threads::Threads)
 
 # swarm-sweep: the same subcommand as a stand-alone executable.

@@ -1,10 +1,12 @@
 #include "ground_station/sweep/sweep_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -81,82 +83,110 @@ double Load1() {
   return l;
 }
 
-}  // namespace
+unsigned DefaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-SweepCommand::SweepCommand(CLI::App& app) {
-  sub_ = app.add_subcommand("sweep", "Run a parameter sweep in batch mode: results.csv, table.md, figure (experiments/)");
-  sub_->require_subcommand(0, 1);
-  sub_->add_option("SPEC", args_.spec_path, "sweep spec YAML: a trial spec + a sweep: section (experiments/README.md)")
-      ->check(CLI::ExistingFile);
-  sub_->add_option("--reps", args_.reps, "repetitions per grid point (default: the spec's sweep.reps)")
-      ->check(CLI::Range(1, 100000));
-  args_.jobs = std::max(1u, std::thread::hardware_concurrency());
-  sub_->add_option("-j,--jobs", args_.jobs, "worker threads")->capture_default_str()->check(CLI::Range(1, 256));
-  sub_->add_option("-o,--out", args_.out, "output directory (default sweeps/<spec file stem>); a rerun resumes it");
-  sub_->add_flag("--no-figures", args_.no_figures, "write results.csv and table.md only");
-  sub_->add_flag("--no-progress", args_.no_progress, "no progress bar on stderr");
-  sub_->add_option("--shard", args_.shard, "run only shard K of N of the trials (1 <= K <= N; merge them with `sweep merge`)");
-
-  merge_ = sub_->add_subcommand("merge", "Merge shard directories into OUT: results.csv, table.md, figure as unsharded");
-  merge_->add_option("OUT", merge_args_.out, "output directory")->required();
-  merge_->add_option("SHARD_DIR", merge_args_.shard_dirs, "the shards' --out directories")
+void AddMergeOptions(CLI::App& merge, MergeArgs& a) {
+  merge.add_option("OUT", a.out, "output directory")->required();
+  merge.add_option("SHARD_DIR", a.shard_dirs, "the shards' --out directories")
       ->required()
       ->check(CLI::ExistingDirectory);
-  merge_args_.jobs = args_.jobs;
-  merge_->add_option("-j,--jobs", merge_args_.jobs, "threads for the coverage-map figure's re-runs")
+  a.jobs = DefaultJobs();
+  merge.add_option("-j,--jobs", a.jobs, "threads for the coverage-map figure's re-runs")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
-  merge_->add_flag("--partial", merge_args_.partial, "merge even with shards or trials missing");
-  merge_->add_flag("--no-figures", merge_args_.no_figures, "write results.csv and table.md only");
-
-  submit_ = sub_->add_subcommand("submit", "Submit the sweep to Slurm: a job array of shards + a merge job (afterok)");
-  submit_->add_option("SPEC", submit_args_.spec_path, "sweep spec YAML")->required()->check(CLI::ExistingFile);
-  submit_->add_flag("--slurm", slurm_, "submit to Slurm with sbatch (the only scheduler)")->required();
-  submit_->add_option("--tasks", submit_args_.tasks, "shards (array tasks)")->required()->check(CLI::Range(1, 100000));
-  submit_->add_option("--partition", submit_args_.partition, "sbatch --partition");
-  submit_->add_option("--time", submit_args_.time, "sbatch --time per shard, e.g. 2:00:00");
-  submit_->add_option("--cpus-per-task", submit_args_.cpus_per_task, "CPUs per shard (its --jobs)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 256));
-  submit_->add_option("--reps", submit_args_.reps, "repetitions per grid point (default: the spec's)")
-      ->check(CLI::Range(1, 100000));
-  submit_->add_option("-o,--out", submit_args_.out_dir, "output directory (shared with the nodes)")->required();
-  submit_->add_option("--sbatch", submit_args_.sbatch, "the sbatch command")->capture_default_str();
-  submit_->add_flag("--dry-run", submit_args_.dry_run, "print the scripts, submit nothing");
-
-  status_ = sub_->add_subcommand("status", "Progress of a (sharded) sweep directory: done/total and ETA");
-  status_->add_option("DIR", status_dir_, "the sweep's --out directory")->required();
-
-  single_ = sub_->add_subcommand("single-trials",
-                                 "What one trial per value of the first swept key (as the thesis ran) could show: "
-                                 "a resampling of the sweep's trials against the thesis's numbers");
-  single_->add_option("SPEC", single_args_.spec_path, "the sweep spec YAML")->required()->check(CLI::ExistingFile);
-  single_->add_option("-o,--out", single_args_.out, "the sweep's directory (default sweeps/<spec file stem>)");
-  single_->add_option("--column", single_args_.column, "results.csv column, e.g. head_extent_product")->required();
-  single_->add_option("--scale", single_args_.scale, "display scale, the thesis numbers' unit (100 for %)")
-      ->capture_default_str();
-  single_->add_option("--draws", single_args_.draws, "draws")->capture_default_str()->check(CLI::Range(1, 100000000));
-  single_->add_option("--seed", single_args_.seed, "the draws' seed")->capture_default_str();
+  merge.add_flag("--partial", a.partial, "merge even with shards or trials missing");
+  merge.add_flag("--no-figures", a.no_figures, "write results.csv and table.md only");
 }
 
-bool SweepCommand::parsed() const { return sub_->parsed(); }
+void AddSubmitOptions(CLI::App& submit, SlurmOptions& a) {
+  submit.add_option("SPEC", a.spec_path, "sweep spec YAML")->required()->check(CLI::ExistingFile);
+  // Required so that the scheduler is named; it stores nothing (Slurm is the only one).
+  const std::string slurm_help = "submit to Slurm with sbatch (the only scheduler)";
+  submit.add_flag("--slurm", slurm_help)->required();
+  submit.add_option("--tasks", a.tasks, "shards (array tasks)")->required()->check(CLI::Range(1, 100000));
+  submit.add_option("--partition", a.partition, "sbatch --partition");
+  submit.add_option("--time", a.time, "sbatch --time per shard, e.g. 2:00:00");
+  submit.add_option("--cpus-per-task", a.cpus_per_task, "CPUs per shard (its --jobs)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  submit.add_option("--reps", a.reps, "repetitions per grid point (default: the spec's)")->check(CLI::Range(1, 100000));
+  submit.add_option("-o,--out", a.out_dir, "output directory (shared with the nodes)")->required();
+  submit.add_option("--sbatch", a.sbatch, "the sbatch command")->capture_default_str();
+  submit.add_flag("--dry-run", a.dry_run, "print the scripts, submit nothing");
+}
 
-int SweepCommand::Run() {
-  if (merge_->parsed()) return RunMergeCommand(merge_args_);
-  if (submit_->parsed()) {
-    submit_args_.executable = SelfExecutable();
-    return RunSubmitCommand(submit_args_);
-  }
-  if (status_->parsed()) return RunStatusCommand(status_dir_);
-  if (single_->parsed()) return RunSingleTrialsCommand(single_args_);
-  if (args_.spec_path.empty()) {
+int Submit(const SlurmOptions& parsed) {
+  SlurmOptions options = parsed;
+  options.executable = SelfExecutable();
+  return RunSubmitCommand(options);
+}
+
+void AddStatusOptions(CLI::App& status, std::string& dir) {
+  status.add_option("DIR", dir, "the sweep's --out directory")->required();
+}
+
+void AddSingleTrialsOptions(CLI::App& single, SingleTrialsArgs& a) {
+  single.add_option("SPEC", a.spec_path, "the sweep spec YAML")->required()->check(CLI::ExistingFile);
+  single.add_option("-o,--out", a.out, "the sweep's directory (default sweeps/<spec file stem>)");
+  single.add_option("--column", a.column, "results.csv column, e.g. head_extent_product")->required();
+  single.add_option("--scale", a.scale, "display scale, the thesis numbers' unit (100 for %)")->capture_default_str();
+  single.add_option("--draws", a.draws, "draws")->capture_default_str()->check(CLI::Range(1, 100000000));
+  single.add_option("--seed", a.seed, "the draws' seed")->capture_default_str();
+}
+
+// `sweep SPEC`'s options, and its subcommands: `sweep merge|submit|status|single-trials`.
+struct SweepCommandArgs {
+  SweepArgs sweep;
+  cli::Subcommands children;
+};
+
+void AddSweepOptions(CLI::App& sub, SweepCommandArgs& a) {
+  sub.require_subcommand(0, 1);
+  sub.add_option("SPEC", a.sweep.spec_path, "sweep spec YAML: a trial spec + a sweep: section (experiments/README.md)")
+      ->check(CLI::ExistingFile);
+  sub.add_option("--reps", a.sweep.reps, "repetitions per grid point (default: the spec's sweep.reps)")
+      ->check(CLI::Range(1, 100000));
+  a.sweep.jobs = DefaultJobs();
+  sub.add_option("-j,--jobs", a.sweep.jobs, "worker threads")->capture_default_str()->check(CLI::Range(1, 256));
+  sub.add_option("-o,--out", a.sweep.out, "output directory (default sweeps/<spec file stem>); a rerun resumes it");
+  sub.add_flag("--no-figures", a.sweep.no_figures, "write results.csv and table.md only");
+  sub.add_flag("--no-progress", a.sweep.no_progress, "no progress bar on stderr");
+  sub.add_option("--shard", a.sweep.shard,
+                 "run only shard K of N of the trials (1 <= K <= N; merge them with `sweep merge`)");
+
+  a.children.push_back(cli::MakeSubcommand<MergeArgs>(
+      sub, "merge", "Merge shard directories into OUT: results.csv, table.md, figure as unsharded", AddMergeOptions,
+      RunMergeCommand));
+  a.children.push_back(cli::MakeSubcommand<SlurmOptions>(
+      sub, "submit", "Submit the sweep to Slurm: a job array of shards + a merge job (afterok)", AddSubmitOptions,
+      Submit));
+  a.children.push_back(cli::MakeSubcommand<std::string>(
+      sub, "status", "Progress of a (sharded) sweep directory: done/total and ETA", AddStatusOptions,
+      RunStatusCommand));
+  a.children.push_back(cli::MakeSubcommand<SingleTrialsArgs>(
+      sub, "single-trials",
+      "What one trial per value of the first swept key (as the thesis ran) could show: "
+      "a resampling of the sweep's trials against the thesis's numbers",
+      AddSingleTrialsOptions, RunSingleTrialsCommand));
+}
+
+// The chosen subcommand, else the sweep of SPEC.
+int RunSweepOrChild(const SweepCommandArgs& a) {
+  if (cli::Subcommand* child = cli::FindParsed(a.children)) return child->Run();
+  if (a.sweep.spec_path.empty()) {
     std::cerr << "sweep: SPEC is required (or one of: merge, submit, status, single-trials)\n";
     return kExitUsage;
   }
-  return RunSweepCommand(args_);
+  return RunSweepCommand(a.sweep);
 }
 
-std::unique_ptr<SweepCommand> AddSweepCommand(CLI::App& app) { return std::make_unique<SweepCommand>(app); }
+}  // namespace
+
+std::unique_ptr<cli::Subcommand> AddSweepCommand(CLI::App& app) {
+  return cli::MakeSubcommand<SweepCommandArgs>(
+      app, "sweep", "Run a parameter sweep in batch mode: results.csv, table.md, figure (experiments/)",
+      AddSweepOptions, RunSweepOrChild);
+}
 
 int RunSweepCommand(const SweepArgs& args) {
   const std::optional<SweepSpec> loaded = LoadOrSay(args.spec_path, "sweep");

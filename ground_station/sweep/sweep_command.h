@@ -23,11 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "ground_station/subcommand/subcommand.h"
 #include "ground_station/sweep/sweep_slurm.h"
-
-namespace CLI {
-class App;
-}
 
 namespace swarm::sweep {
 
@@ -58,32 +55,9 @@ struct MergeArgs {
   bool no_figures = false;
 };
 
-class SweepCommand {
- public:
-  // Registers the "sweep" subcommand (and its merge/submit/status) on `app`.
-  explicit SweepCommand(CLI::App& app);
-  // True when the command line chose this subcommand.
-  bool parsed() const;
-  // Runs it; returns the exit code.
-  int Run();
-
- private:
-  CLI::App* sub_ = nullptr;
-  CLI::App* merge_ = nullptr;
-  CLI::App* submit_ = nullptr;
-  CLI::App* status_ = nullptr;
-  CLI::App* single_ = nullptr;
-  SweepArgs args_;
-  MergeArgs merge_args_;
-  SlurmOptions submit_args_;
-  std::string status_dir_;
-  SingleTrialsArgs single_args_;
-  bool slurm_ = false;
-};
-
-// The registration call for swarm-gs's main: keep the result and, after
-// parsing, `if (cmd->parsed()) return cmd->Run();`.
-std::unique_ptr<SweepCommand> AddSweepCommand(CLI::App& app);
+// Registers the "sweep" subcommand (and its merge/submit/status/single-trials)
+// on `app`; after parsing, `if (cmd->parsed()) return cmd->Run();`.
+std::unique_ptr<cli::Subcommand> AddSweepCommand(CLI::App& app);
 
 // The commands' work on parsed arguments (for tests and swarm-sweep).
 int RunSweepCommand(const SweepArgs& args);

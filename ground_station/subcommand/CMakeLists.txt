@@ -1,0 +1,6 @@
+# swarm_subcommand: the interface every swarm-gs subcommand implements
+# (subcommand.h), below the folders that implement one.
+add_library(swarm_subcommand STATIC subcommand.cpp)
+target_compile_options(swarm_subcommand PRIVATE ${SWARM_WARNINGS})
+target_include_directories(swarm_subcommand PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarm_subcommand PRIVATE CLI11::CLI11)
