@@ -125,27 +125,31 @@ struct BaseSpecError {
 };
 
 const BaseSpecError kBaseSpecErrors[] = {
+    // unknown keys, unit suffixes, keys given twice
     {"UnknownUnitSuffixListsTheAcceptedOnes", 13, "  impact_range_ft: 1", "controller.impact_range_ft", 13, "_mm"},
     {"UnitlessKeyIsUnknown", 13, "  impact_range: 150", "controller.impact_range", 13, ""},
     {"UnknownTopLevelKey", 0, "durration_s: 5\n", "durration_s", 16, ""},
+    {"TwoSpellingsOfOneQuantity", 13, "  impact_range_mm: 150\n  impact_range_m: 0.15", "controller.impact_range_m", 14,
+     ""},
+    {"DuplicateKey", 14, "  impact_range_mm: 100", "controller.impact_range_mm", 14, "twice"},
+    // types
     {"WrongTypeNamesTheKey", 4, "  width_m: wide", "arena.width_m", 4, "expected a number"},
     {"QuotedNumberIsAString", 14, "  memory_time_s: \"120\"", "controller.memory_time_s", 14, ""},
     {"ListWhereMapExpected", 15, "stop: [1, 2]", "stop", 15, ""},
+    // ranges and choices
     {"OutOfRangeValueShowsTheRangeInTheKeysUnit", 13, "  impact_range_mm: 9000", "controller.impact_range_mm", 13,
      "[0, 5000]"},
     {"RhoMustBeBelowOne", 14, "  rho: 1.5", "controller.rho", 14, ""},
     {"BadEnumListsChoices", 14, "  repel: bounce", "controller.repel", 14, "turn_back | heading"},
-    // at the line where the slot's mapping starts
+    {"StepMinAboveStepMax", 14, "  step_min_mm: 600\n  step_max_mm: 500", "controller.step_min_mm", 14, ""},
+    // required keys and sections (a missing key is reported at the line where its map starts)
     {"MissingRequiredKeyNamesItsMap", 8, "", "robots[0].mode", 7, "missing required key"},
     {"MissingTopLevelSection", 15, "", "stop", 1, ""},
     {"StopNeedsDurationOrCoverage", 15, "stop: {}", "stop.duration_s", 15, ""},
-    {"TwoSpellingsOfOneQuantity", 13, "  impact_range_mm: 150\n  impact_range_m: 0.15", "controller.impact_range_m", 14,
-     ""},
-    {"DuplicateKey", 14, "  impact_range_mm: 100", "controller.impact_range_mm", 14, "twice"},
+    // robots
     {"DuplicateRobotId", 9, "  - id: r1", "robots[1].id", 9, ""},
     {"BadRobotMode", 10, "    mode: virtual", "robots[1].mode", 10, ""},
     {"StartOutsideTheArena", 11, "    start: {x_m: 2.5, y_m: 0.5}", "robots[1].start", 11, "outside"},
-    {"StepMinAboveStepMax", 14, "  step_min_mm: 600\n  step_max_mm: 500", "controller.step_min_mm", 14, ""},
     {"OverlappingStartsAreRefused", 8, "    mode: sim\n    start: {x_m: 0.52, y_m: 0.5}", "robots[1].start", 12,
      "overlaps"},
 };
