@@ -4,6 +4,7 @@ set(_ep ${CMAKE_CURRENT_LIST_DIR})
 
 add_library(swarm_epuck_body STATIC
   ${_ep}/spi_codec.cpp
+  ${_ep}/device_fd.cpp
   ${_ep}/spi_spidev.cpp
   ${_ep}/spi_fake_dspic.cpp
   ${_ep}/epuck_spi_config.cpp

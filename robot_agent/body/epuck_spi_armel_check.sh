@@ -25,7 +25,7 @@ cd "$WORK"
 [ -f gtest_main.o ] || "$CXX" -std=c++20 -O1 -I"$G/include" -c "$G/src/gtest_main.cc" -o gtest_main.o
 B="$ROOT/robot_agent/body"
 "$CXX" -std=c++20 -O2 -Wall -Wextra -Wpedantic -Werror -Wno-missing-field-initializers -I"$ROOT" -I"$G/include" \
-  "$B/spi_codec.cpp" "$B/spi_fake_dspic.cpp" "$B/spi_spidev.cpp" "$B/epuck_spi_motion.cpp" "$B/epuck_spi_virtual_ir.cpp" \
+  "$B/spi_codec.cpp" "$B/spi_fake_dspic.cpp" "$B/device_fd.cpp" "$B/spi_spidev.cpp" "$B/epuck_spi_motion.cpp" "$B/epuck_spi_virtual_ir.cpp" \
   "$B/spi_codec_test.cpp" "$B/spi_fake_dspic_test.cpp" "$B/spi_spidev_test.cpp" "$B/epuck_spi_motion_test.cpp" \
   "$B/epuck_spi_virtual_ir_test.cpp" gtest-all.o gtest_main.o -static -pthread -o epuck_spi_armel_test 2>&1 |
   grep -v -e "getaddrinfo" -e "in function .testing::internal::StreamingListener" || true

@@ -1,8 +1,6 @@
-#include <fcntl.h>
 #include <linux/i2c-dev.h>
 #include <linux/i2c.h>
 #include <sys/ioctl.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -25,21 +23,14 @@ void Validate(const I2cDevOptions& o) {
 
 I2cDevDevice::I2cDevDevice(const I2cDevOptions& options) : options_(options) {
   Validate(options_);
-  fd_ = ::open(options_.path.c_str(), O_RDWR | O_CLOEXEC);
-  if (fd_ < 0) throw I2cError(options_.path + ": cannot open: " + std::strerror(errno));
+  if (!fd_.Open(options_.path)) throw I2cError(options_.path + ": cannot open: " + std::strerror(errno));
   unsigned long funcs = 0;
-  if (::ioctl(fd_, I2C_FUNCS, &funcs) < 0 || !(funcs & I2C_FUNC_I2C)) {
-    const std::string why = std::strerror(errno);
-    ::close(fd_);
-    fd_ = -1;
-    throw I2cError(options_.path + ": not an I2C adapter with combined transfers (I2C_FUNCS: " + why + ")");
+  if (::ioctl(fd_.get(), I2C_FUNCS, &funcs) < 0 || !(funcs & I2C_FUNC_I2C)) {
+    throw I2cError(options_.path + ": not an I2C adapter with combined transfers (I2C_FUNCS: " + std::strerror(errno) +
+                   ")");
   }
   // I2C_TIMEOUT is in units of 10 ms.
-  ::ioctl(fd_, I2C_TIMEOUT, static_cast<unsigned long>((options_.timeout_ms + 9) / 10));
-}
-
-I2cDevDevice::~I2cDevDevice() {
-  if (fd_ >= 0) ::close(fd_);
+  ::ioctl(fd_.get(), I2C_TIMEOUT, static_cast<unsigned long>((options_.timeout_ms + 9) / 10));
 }
 
 std::string I2cDevDevice::name() const {
@@ -61,7 +52,7 @@ void I2cDevDevice::Transfer(const ActuatorPacket& tx, SensorPacket& rx) {
   i2c_rdwr_ioctl_data data{msgs, 2};
   int r;
   do {
-    r = ::ioctl(fd_, I2C_RDWR, &data);
+    r = ::ioctl(fd_.get(), I2C_RDWR, &data);
   } while (r < 0 && errno == EINTR);
   if (r < 0) throw I2cError(name() + ": I2C_RDWR: " + std::strerror(errno));
   if (r != 2) throw I2cError(name() + ": short transfer: " + std::to_string(r) + " of 2 messages");

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "robot_agent/body/device_fd.h"
 #include "robot_agent/body/i2c_codec.h"
 
 namespace swarm::body::i2c {
@@ -34,15 +35,12 @@ class I2cDevDevice final : public I2cDevice {
   // Opens the bus and sets the adapter timeout. Throws I2cError naming the
   // path on failure (missing device, not an I2C adapter).
   explicit I2cDevDevice(const I2cDevOptions& options);
-  ~I2cDevDevice() override;
-  I2cDevDevice(const I2cDevDevice&) = delete;
-  I2cDevDevice& operator=(const I2cDevDevice&) = delete;
   void Transfer(const ActuatorPacket& tx, SensorPacket& rx) override;
   std::string name() const override;
 
  private:
   I2cDevOptions options_;
-  int fd_ = -1;
+  DeviceFd fd_;
 };
 
 }  // namespace swarm::body::i2c

@@ -1,9 +1,7 @@
 #include "robot_agent/body/spi_spidev.h"
 
-#include <fcntl.h>
 #include <linux/spi/spidev.h>
 #include <sys/ioctl.h>
-#include <unistd.h>
 
 #include <bit>
 #include <cerrno>
@@ -36,34 +34,26 @@ std::string Errno(const std::string& what, const std::string& path) {
 
 SpidevDevice::SpidevDevice(const SpidevOptions& options) : options_(options) {
   Validate(options_);
-  fd_ = ::open(options_.path.c_str(), O_RDWR | O_CLOEXEC);
-  if (fd_ < 0) throw SpiError(Errno("cannot open", options_.path));
-  auto fail = [this](const std::string& what) {
-    const std::string message = Errno(what, options_.path);
-    ::close(fd_);
-    fd_ = -1;
-    throw SpiError(message);
-  };
+  if (!fd_.Open(options_.path)) throw SpiError(Errno("cannot open", options_.path));
+  // Errno() reads errno before fd_ closes on the way out.
+  auto fail = [this](const std::string& what) { throw SpiError(Errno(what, options_.path)); };
+  const int fd = fd_.get();
   uint8_t mode = options_.mode;
-  if (::ioctl(fd_, SPI_IOC_WR_MODE, &mode) < 0) fail("SPI_IOC_WR_MODE (is this a spidev device?)");
+  if (::ioctl(fd, SPI_IOC_WR_MODE, &mode) < 0) fail("SPI_IOC_WR_MODE (is this a spidev device?)");
   uint8_t bits = options_.bits_per_word;
-  if (::ioctl(fd_, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0) fail("SPI_IOC_WR_BITS_PER_WORD");
+  if (::ioctl(fd, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0) fail("SPI_IOC_WR_BITS_PER_WORD");
   uint32_t speed = options_.speed_hz;
-  if (::ioctl(fd_, SPI_IOC_WR_MAX_SPEED_HZ, &speed) < 0) fail("SPI_IOC_WR_MAX_SPEED_HZ");
+  if (::ioctl(fd, SPI_IOC_WR_MAX_SPEED_HZ, &speed) < 0) fail("SPI_IOC_WR_MAX_SPEED_HZ");
   // Read back: a controller may silently refuse a setting.
   uint8_t mode_rd = 0xFF, bits_rd = 0;
-  if (::ioctl(fd_, SPI_IOC_RD_MODE, &mode_rd) < 0) fail("SPI_IOC_RD_MODE");
-  if (::ioctl(fd_, SPI_IOC_RD_BITS_PER_WORD, &bits_rd) < 0) fail("SPI_IOC_RD_BITS_PER_WORD");
+  if (::ioctl(fd, SPI_IOC_RD_MODE, &mode_rd) < 0) fail("SPI_IOC_RD_MODE");
+  if (::ioctl(fd, SPI_IOC_RD_BITS_PER_WORD, &bits_rd) < 0) fail("SPI_IOC_RD_BITS_PER_WORD");
   if (mode_rd != options_.mode || bits_rd != options_.bits_per_word) {
     errno = EINVAL;
     fail("controller reports mode " + std::to_string(mode_rd) + ", " + std::to_string(bits_rd) +
          " bits per word after setting mode " + std::to_string(options_.mode) + ", " +
          std::to_string(options_.bits_per_word));
   }
-}
-
-SpidevDevice::~SpidevDevice() {
-  if (fd_ >= 0) ::close(fd_);
 }
 
 Frame SpidevDevice::Transfer(const Frame& tx) {
@@ -75,7 +65,7 @@ Frame SpidevDevice::Transfer(const Frame& tx) {
   xfer.len = static_cast<uint32_t>(tx.size());
   xfer.speed_hz = options_.speed_hz;
   xfer.bits_per_word = options_.bits_per_word;
-  const int n = ::ioctl(fd_, SPI_IOC_MESSAGE(1), &xfer);
+  const int n = ::ioctl(fd_.get(), SPI_IOC_MESSAGE(1), &xfer);
   if (n < 0) throw SpiError(Errno("SPI_IOC_MESSAGE", options_.path));
   if (static_cast<std::size_t>(n) != tx.size()) {
     throw SpiError(options_.path + ": short SPI transfer: " + std::to_string(n) + " of " +

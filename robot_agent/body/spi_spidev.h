@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "robot_agent/body/device_fd.h"
 #include "robot_agent/body/spi_device.h"
 
 namespace swarm::body::spi {
@@ -26,16 +27,13 @@ class SpidevDevice final : public SpiDevice {
   // Opens and configures the device (mode, word size, clock) and reads the
   // settings back. Throws SpiError naming the path and the failing step.
   explicit SpidevDevice(const SpidevOptions& options);
-  ~SpidevDevice() override;
-  SpidevDevice(const SpidevDevice&) = delete;
-  SpidevDevice& operator=(const SpidevDevice&) = delete;
 
   Frame Transfer(const Frame& tx) override;
   std::string name() const override { return options_.path; }
 
  private:
   SpidevOptions options_;
-  int fd_ = -1;
+  DeviceFd fd_;
 };
 
 }  // namespace swarm::body::spi
