@@ -32,7 +32,10 @@ namespace swarm::agent {
 class Clock {
  public:
   virtual ~Clock() = default;
+  // Now, ns from the clock's own origin (only differences mean anything).
   virtual int64_t NowNs() = 0;
+  // Returns once NowNs() >= t_ns (at once if that has passed); a signal does
+  // not cut the sleep short.
   virtual void SleepUntilNs(int64_t t_ns) = 0;
 };
 

@@ -26,9 +26,13 @@ bool CanConvert(uint32_t fourcc);
 
 // What the driver agreed to (it may change the size or refuse the format).
 struct V4l2Format {
+  // Width of a delivered frame, pixels.
   int width_px = 0;
+  // Height of a delivered frame, pixels.
   int height_px = 0;
+  // The V4L2 fourcc of its pixels (V4L2_PIX_FMT_*; FourCcName gives "UYVY").
   uint32_t pixel_format = 0;
+  // Bytes from the start of one row to the next, padding included.
   int bytes_per_line = 0;
 };
 
