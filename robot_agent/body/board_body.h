@@ -62,11 +62,11 @@ class BoardLink {
 // Everything the last good transaction reported, for telemetry and
 // diagnostics beyond the controller's SensorFrame.
 struct BoardReadings {
-  BoardSensors sensors;                 // as the link reported them
+  BoardSensors sensors;                // as the link reported them
   std::array<int32_t, 2> steps{0, 0};  // unwrapped, since the first transaction
-  StepCommand command;                  // what was sent
-  uint64_t exchanges = 0;               // good transactions so far
-  uint64_t faults = 0;                  // transactions that failed
+  StepCommand command;                 // what was sent
+  uint64_t exchanges = 0;              // good transactions so far
+  uint64_t faults = 0;                 // transactions that failed
 };
 
 // The link `Link(device, max_command_steps_s)` of a board body whose config
