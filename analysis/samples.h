@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "common/geometry.h"
 #include "idl/wire_types.h"
 
 namespace swarm::analysis {
@@ -105,24 +106,11 @@ struct AgentSegment {
   std::string reason;       // "start" | "agent lost" | "sim_agents died"
 };
 
-// A 2D point, metres, in the frame its owner names.
-struct Point2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-};
-
-// The arena floor in the mocap frame, metres: a simple outer polygon (either
-// winding) minus optional holes (obstacles inside the arena; log's arena_json
-// {"outer":[[x,y],...],"holes":[[[x,y],...],...]}).
-struct ArenaPolygon {
-  std::vector<Point2> vertices;             // outer boundary
-  std::vector<std::vector<Point2>> holes;   // each a simple polygon inside the outer one
-
-  // Axis-aligned rectangle [x_min, x_max] x [y_min, y_max].
-  static ArenaPolygon Rectangle(double x_min_m, double y_min_m, double x_max_m, double y_max_m) {
-    return ArenaPolygon{{{x_min_m, y_min_m}, {x_max_m, y_min_m}, {x_max_m, y_max_m}, {x_min_m, y_max_m}}, {}};
-  }
-};
+// Points and the arena floor (common/geometry.h). The arena is in the mocap
+// frame, metres: a simple outer polygon (either winding) minus optional
+// holes (obstacles inside the arena), as the log's arena_json holds it.
+using swarm::Point2;
+using ArenaPolygon = PolygonWithHoles;
 
 // Everything the analysis reads about one trial: the log's rows plus the arena.
 struct TrialData {

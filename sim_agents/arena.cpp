@@ -8,6 +8,12 @@
 
 namespace swarm::sim {
 
+Polygon ToPolygon(const std::vector<Point2>& points) {
+  Polygon out;
+  for (const Point2& p : points) out.push_back({p.x_m, p.y_m});
+  return out;
+}
+
 double SignedArea(const Polygon& polygon) {
   double a = 0.0;
   for (size_t i = 0; i < polygon.size(); ++i) {

@@ -9,11 +9,16 @@
 #include <string>
 #include <vector>
 
+#include "common/geometry.h"
 #include "sim_agents/geometry.h"
 
 namespace swarm::sim {
 
 using Polygon = std::vector<Vec2>;
+
+// A plain polygon (common/geometry.h, as a spec gives it) in the simulator's
+// vectors: the same coordinates, world frame, metres.
+Polygon ToPolygon(const std::vector<Point2>& points);
 
 class Arena {
  public:

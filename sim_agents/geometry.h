@@ -1,7 +1,10 @@
 // Planar geometry for the simulated world: vectors, segments, ray casts.
 //
 // Everything is in the world (arena / mocap) frame, metres. Header-only and
-// inline: these run in the inner loop of the IR ray casts.
+// inline: these run in the inner loop of the IR ray casts. Vec2 is the
+// simulator's arithmetic vector; points as plain data (a spec's polygons,
+// the analysis's) are common/geometry.h's Point2, made Vec2 once where the
+// arena is built (ToPolygon, arena.h).
 #pragma once
 
 #include <cmath>

@@ -47,17 +47,18 @@ uint64_t TicksPerSample(double rate_hz, const std::string& field) {
   return static_cast<uint64_t>(rounded);
 }
 
-Arena BuildArena(const ArenaSpec& spec) {
-  std::vector<Polygon> obstacles(spec.obstacles.begin(), spec.obstacles.end());
+Arena BuildArena(const ArenaShape& spec) {
+  std::vector<Polygon> obstacles;
+  for (const std::vector<Point2>& o : spec.obstacles) obstacles.push_back(ToPolygon(o));
   switch (spec.kind) {
-    case ArenaSpec::Kind::kRectangle: {
+    case ArenaShape::Kind::kRectangle: {
       Positive("arena.width_m", spec.width_m);
       Positive("arena.height_m", spec.height_m);
       const Arena box = Arena::Rectangle(spec.width_m, spec.height_m);
       return Arena(box.outer(), std::move(obstacles), "arena");
     }
-    case ArenaSpec::Kind::kDeadEnd: {
-      if (spec.dead_end == ArenaSpec::DeadEnd::kCorner) {
+    case ArenaShape::Kind::kDeadEnd: {
+      if (!spec.dead_end_wedge) {
         if (!(spec.theta_rad >= 0.0 && spec.theta_rad < kPi / 2.0)) {
           Fail("arena.theta_deg", RadToDeg(spec.theta_rad), "must be in [0, 90)");
         }
@@ -75,8 +76,8 @@ Arena BuildArena(const ArenaSpec& spec) {
       const Arena de = Arena::DeadEnd(spec.theta_rad, spec.mouth_width_m, spec.depth_m, spec.entry_length_m);
       return Arena(de.outer(), std::move(obstacles), "arena");
     }
-    case ArenaSpec::Kind::kPolygon:
-      return Arena(Polygon(spec.outer.begin(), spec.outer.end()), std::move(obstacles), "arena");
+    case ArenaShape::Kind::kPolygon:
+      return Arena(ToPolygon(spec.outer), std::move(obstacles), "arena");
   }
   throw std::invalid_argument("arena.kind: unknown kind");
 }

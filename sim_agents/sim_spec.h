@@ -1,8 +1,9 @@
 // SimSpec: everything the simulated world needs for one trial, as plain data.
 //
-// Built by the ground station from a trial spec's `arena:` / `robots:` /
-// `sim:` sections (or by sim_agents' own YAML reader, spec_yaml.h), validated
-// once by Validate(), then handed to World / Simulation / RunBatch. Units are
+// Built from a trial spec's `arena:` / `robots:` / `sim:` sections by
+// spec::BuildSimSpec (spec/sim_spec_builder.h; the sim_agents executable and
+// the ground station), or in code (tests, benchmarks), validated once by
+// Validate(), then handed to World / Simulation / RunBatch. Units are
 // in the field names; poses are in the world (mocap) frame. Defaults are the
 // calibrated e-puck model documented in sim_agents/README.md.
 #pragma once
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/geometry.h"
 #include "idl/wire_types.h"
 #include "sim_agents/arena.h"
 #include "sim_agents/geometry.h"
@@ -23,32 +25,6 @@ struct Normal {
   double mean = 0.0;
   double sd = 0.0;
   bool operator==(const Normal&) const = default;
-};
-
-struct ArenaSpec {
-  enum class Kind { kRectangle, kDeadEnd, kPolygon };
-  Kind kind = Kind::kRectangle;
-  // kRectangle: [0, width_m] x [0, height_m].
-  double width_m = 1.5;
-  double height_m = 1.0;
-  // kDeadEnd (thesis Figure 4-3): kCorner, Arena::DeadEndCorner (the thesis's
-  // shape); kWedge, Arena::DeadEnd (a wedge of full angle theta behind a corridor).
-  enum class DeadEnd { kCorner, kWedge };
-  DeadEnd dead_end = DeadEnd::kCorner;
-  // kCorner: each wall's tilt from the flat end wall; kWedge: the full angle
-  // between the walls. Radians, as everywhere below the spec (whose key is
-  // arena.theta_deg, or theta_rad).
-  double theta_rad = 0.0;
-  double wall_length_m = 1.0;  // kCorner
-  double back_m = 0.5;         // kCorner
-  // kWedge:
-  double mouth_width_m = 0.25;
-  double depth_m = 0.30;
-  double entry_length_m = 0.50;
-  // kPolygon: the outer boundary, world frame.
-  std::vector<Vec2> outer;
-  // Inner obstacles, for every kind.
-  std::vector<std::vector<Vec2>> obstacles;
 };
 
 // Where a robot's body and brain live.
@@ -167,7 +143,7 @@ struct MocapSpec {
 };
 
 struct SimSpec {
-  ArenaSpec arena;
+  ArenaShape arena;  // world (mocap) frame; BuildArena below makes its walls
   std::vector<RobotSpec> robots;
   OdometryErrorSpec odometry_error;
   IrSpec ir;
@@ -198,7 +174,7 @@ struct SimSpec {
 void Validate(const SimSpec& spec);
 
 // The arena a spec describes. Throws std::invalid_argument naming the field.
-Arena BuildArena(const ArenaSpec& spec);
+Arena BuildArena(const ArenaShape& spec);
 
 // Ticks between two samples of a rate that must divide the 100 Hz tick rate.
 // Throws std::invalid_argument naming `field` otherwise.

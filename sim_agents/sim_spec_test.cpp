@@ -61,7 +61,7 @@ TEST(SimSpec, ErrorsNameTheField) {
   s.controller.rho = 1.5;
   expect(s, "ControllerParams.rho");
   s = Good();
-  s.arena.kind = ArenaSpec::Kind::kDeadEnd;
+  s.arena.kind = ArenaShape::Kind::kDeadEnd;
   s.arena.theta_rad = DegToRad(200.0);
   expect(s, "arena.theta_deg = 200");
   s = Good();

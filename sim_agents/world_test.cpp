@@ -152,7 +152,7 @@ TEST(World, ThesisIrConeAgainstAWallAndInACorner) {
   // A 60 deg corner (theta = 60 deg: walls at +-30 deg from the axis), the
   // robot on the axis facing it with its body 3 cm from each wall.
   SimSpec corner = spec;
-  corner.arena.kind = ArenaSpec::Kind::kDeadEnd;
+  corner.arena.kind = ArenaShape::Kind::kDeadEnd;
   corner.arena.theta_rad = 60.0 * kPi / 180.0;
   const double gap = 0.03, r = corner.robot_radius_m;
   const double D = (gap + r) / std::sin(30.0 * kPi / 180.0);  // centre to vertex

@@ -1,7 +1,8 @@
 # swarm_spec: the trial spec (YAML) loader and its validation, shared by the
 # sim_agents executable and the ground station. It sits above the simulator
-# (the arena geometry and SimSpec validation are the simulator's) and the
-# analysis (AnalysisOptionsFor maps a spec to the analysis options).
+# (the arena's data is common/geometry.h's, but building its walls and
+# validating the SimSpec are the simulator's) and the analysis
+# (AnalysisOptionsFor maps a spec to the analysis options).
 add_library(swarm_spec STATIC
   yaml_map.cpp
   spec_loader.cpp

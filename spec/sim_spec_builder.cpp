@@ -9,39 +9,8 @@
 
 namespace swarm::spec {
 
-sim::ArenaSpec ToSimArena(const Arena& arena) {
-  sim::ArenaSpec out;
-  switch (arena.shape) {
-    case ArenaShape::kRectangle:
-      out.kind = sim::ArenaSpec::Kind::kRectangle;
-      out.width_m = arena.width_m;
-      out.height_m = arena.height_m;
-      break;
-    case ArenaShape::kDeadEnd:
-      out.kind = sim::ArenaSpec::Kind::kDeadEnd;
-      out.dead_end = arena.dead_end_wedge ? sim::ArenaSpec::DeadEnd::kWedge : sim::ArenaSpec::DeadEnd::kCorner;
-      out.theta_rad = arena.theta_rad;
-      out.wall_length_m = arena.wall_length_m;
-      out.back_m = arena.back_m;
-      out.mouth_width_m = arena.mouth_width_m;
-      out.depth_m = arena.depth_m;
-      out.entry_length_m = arena.entry_length_m;
-      break;
-    case ArenaShape::kPolygon:
-      out.kind = sim::ArenaSpec::Kind::kPolygon;
-      for (const Point2& p : arena.outer) out.outer.push_back({p.x_m, p.y_m});
-      break;
-  }
-  for (const auto& hole : arena.obstacles) {
-    std::vector<sim::Vec2> poly;
-    for (const Point2& p : hole) poly.push_back({p.x_m, p.y_m});
-    out.obstacles.push_back(std::move(poly));
-  }
-  return out;
-}
-
 void PlaceRobots(TrialSpec* spec) {
-  const sim::Arena arena = sim::BuildArena(ToSimArena(spec->arena));
+  const sim::Arena arena = sim::BuildArena(spec->arena);
   const double r = sim::SimSpec{}.robot_radius_m;
   const double wall_clear_m = r + 0.01;
   const double robot_clear_m = 2.0 * r + 0.02;
@@ -77,7 +46,7 @@ void PlaceRobots(TrialSpec* spec) {
 sim::SimSpec BuildSimSpec(const TrialSpec& spec, const std::vector<std::string>& robot_ids,
                           const std::string& trial_id) {
   sim::SimSpec out;
-  out.arena = ToSimArena(spec.arena);
+  out.arena = spec.arena;  // its shape; the bounding box stays behind
   for (const std::string& id : robot_ids) {
     if (std::none_of(spec.robots.begin(), spec.robots.end(), [&](const RobotSlot& s) { return s.id == id; })) {
       throw std::invalid_argument("robots: '" + id + "' is not a slot of the spec");

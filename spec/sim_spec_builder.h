@@ -11,10 +11,6 @@
 
 namespace swarm::spec {
 
-// The simulator's description of the spec's arena (shape parameters and
-// obstacles; a polygon arena passes its outer polygon).
-sim::ArenaSpec ToSimArena(const Arena& arena);
-
 // Gives every slot without a start pose one: uniform in the arena's free
 // space, at least 1 cm clear of walls and 2 cm clear of other robots, yaw
 // uniform; deterministic for spec->sim.seed. Throws std::invalid_argument

@@ -93,16 +93,16 @@ void ParseArena(YamlMap m, Arena* arena) {
   if (!m.Has("shape")) m.Fail("shape", "missing required key");
   const std::string shape = *m.Choice("shape", {"rectangle", "dead_end", "polygon"});
   if (shape == "polygon") {
-    arena->shape = ArenaShape::kPolygon;
+    arena->kind = ArenaShape::Kind::kPolygon;
     arena->outer = ParsePolygon(m, m.Require("outer"), "outer");
   } else if (shape == "rectangle") {
-    arena->shape = ArenaShape::kRectangle;
+    arena->kind = ArenaShape::Kind::kRectangle;
     if (!m.Has("width_m") && !m.Has("width_mm") && !m.Has("width_cm")) m.Fail("width_m", "missing required key");
     if (!m.Has("height_m") && !m.Has("height_mm") && !m.Has("height_cm")) m.Fail("height_m", "missing required key");
     arena->width_m = *m.Quantity("width", Dimension::kLength, 0.05, kMaxArena_m);
     arena->height_m = *m.Quantity("height", Dimension::kLength, 0.05, kMaxArena_m);
   } else {
-    arena->shape = ArenaShape::kDeadEnd;
+    arena->kind = ArenaShape::Kind::kDeadEnd;
     if (!m.Has("theta_deg") && !m.Has("theta_rad")) m.Fail("theta_deg", "missing required key");
     arena->dead_end_wedge = m.Choice("variant", {"corner", "wedge"}).value_or("corner") == "wedge";
     if (arena->dead_end_wedge) {
@@ -130,7 +130,7 @@ void ParseArena(YamlMap m, Arena* arena) {
   // The polygon from the simulator's geometry (one definition of a dead end),
   // which also checks self-crossing and obstacles outside the outer polygon.
   try {
-    const sim::Arena built = sim::BuildArena(ToSimArena(*arena));
+    const sim::Arena built = sim::BuildArena(*arena);
     arena->outer.clear();
     for (const sim::Vec2& p : built.outer()) arena->outer.push_back({p.x, p.y});
   } catch (const std::invalid_argument& e) {

@@ -61,7 +61,7 @@ SpecError ErrorOf(const std::string& text) {
 TEST(SpecLoader, ParsesTheBaseSpecIntoSiUnits) {
   const TrialSpec spec = ParseTrialSpec(kBase, "spec.yaml");
   EXPECT_EQ(spec.name, "t1");
-  EXPECT_EQ(spec.arena.shape, ArenaShape::kRectangle);
+  EXPECT_EQ(spec.arena.kind, ArenaShape::Kind::kRectangle);
   ASSERT_EQ(spec.arena.outer.size(), 4u);
   EXPECT_DOUBLE_EQ(spec.arena.x_max_m, 1.5);
   EXPECT_DOUBLE_EQ(spec.arena.y_max_m, 1.0);
@@ -219,7 +219,7 @@ TEST(SpecLoader, DeadEndArenaIsTheSimulatorsPolygon) {
       ReplaceLine(ReplaceLine(ReplaceLine(kBase, 11, ""), 5, "  depth_m: 0.3"), 4, "  mouth_width_mm: 250"), 3,
       "  shape: dead_end\n  theta_deg: 20\n  variant: wedge");
   const TrialSpec spec = ParseTrialSpec(text);
-  EXPECT_EQ(spec.arena.shape, ArenaShape::kDeadEnd);
+  EXPECT_EQ(spec.arena.kind, ArenaShape::Kind::kDeadEnd);
   EXPECT_TRUE(spec.arena.dead_end_wedge);
   EXPECT_NEAR(spec.arena.theta_rad, 20 * M_PI / 180, 1e-12);
   EXPECT_DOUBLE_EQ(spec.arena.mouth_width_m, 0.25);
@@ -269,7 +269,7 @@ TEST(SpecLoader, PolygonArenaWithObstacle) {
       ReplaceLine(ReplaceLine(kBase, 5, ""), 4, "  obstacles: [[[0.9, 0.4], [1.1, 0.4], [1.1, 0.6]]]"), 3,
       "  shape: polygon\n  outer: [[0, 0], [0, 1], [2, 1], [2, 0]]");
   const TrialSpec spec = ParseTrialSpec(text);
-  EXPECT_EQ(spec.arena.shape, ArenaShape::kPolygon);
+  EXPECT_EQ(spec.arena.kind, ArenaShape::Kind::kPolygon);
   ASSERT_EQ(spec.arena.obstacles.size(), 1u);
   EXPECT_DOUBLE_EQ(spec.arena.x_max_m, 2.0);
   const SpecError e = ErrorOf(ReplaceLine(text, 5, "  obstacles: [[[0.9, 0.4], [3.1, 0.4], [1.1, 0.6]]]"));

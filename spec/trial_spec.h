@@ -11,45 +11,24 @@
 #include <string>
 #include <vector>
 
+#include "common/geometry.h"
 #include "idl/wire_types.h"
 
 namespace swarm::spec {
 
-// A point in the mocap (arena) frame, metres.
-struct Point2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  bool operator==(const Point2&) const = default;
-};
+// Points in the mocap (arena) frame, metres (common/geometry.h).
+using swarm::Point2;
 
-enum class ArenaShape { kRectangle, kDeadEnd, kPolygon };
-
-// The arena as a polygon with holes, mocap frame. `outer` and `obstacles`
-// are always filled (a rectangle or dead end is expanded to its polygon by
-// the simulator's own geometry, sim::BuildArena, so sim and analysis agree).
-struct Arena {
-  ArenaShape shape = ArenaShape::kRectangle;
-  // Rectangle: [0, width] x [0, height].
-  double width_m = 0.0;
-  double height_m = 0.0;
-  // Dead end (thesis Figure 4-3, Table 4-4). `corner` (sim::Arena::
-  // DeadEndCorner, the thesis's): a corner at the origin whose walls of
-  // wall_length_m are each tilted theta from a flat end wall across +x
-  // (opening 180 - 2 theta), room behind them back_m deep. `wedge`
-  // (sim::Arena::DeadEnd): an entry corridor of mouth_width_m along +x over
-  // [-entry_length_m, 0], then walls converging at full angle theta over
-  // [0, depth_m]. Axis y = 0 in both.
-  bool dead_end_wedge = false;
-  double theta_rad = 0.0;
-  double wall_length_m = 1.0;
-  double back_m = 0.5;
-  double mouth_width_m = 0.25;
-  double depth_m = 0.30;
-  double entry_length_m = 0.50;
-  std::vector<Point2> outer;                   // boundary polygon
-  std::vector<std::vector<Point2>> obstacles;  // inner obstacles (holes)
+// The arena: its shape as the spec gives it (common/geometry.h), with
+// `outer` filled for every kind (a rectangle or dead end is expanded to its
+// polygon by the simulator's own geometry, sim::BuildArena, so sim and
+// analysis agree) and its bounding box.
+struct Arena : ArenaShape {
   // Bounding box of `outer`.
   double x_min_m = 0.0, y_min_m = 0.0, x_max_m = 0.0, y_max_m = 0.0;
+
+  // The floor the analysis measures: `outer` minus the obstacles.
+  PolygonWithHoles Floor() const { return {outer, obstacles}; }
 };
 
 // real: must show up within the discovery timeout; sim: always simulated;

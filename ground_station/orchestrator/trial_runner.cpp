@@ -42,17 +42,6 @@ constexpr auto kPoll = std::chrono::milliseconds(50);
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-analysis::ArenaPolygon ToAnalysisArena(const spec::Arena& arena) {
-  analysis::ArenaPolygon out;
-  for (const spec::Point2& p : arena.outer) out.vertices.push_back({p.x_m, p.y_m});
-  for (const auto& hole : arena.obstacles) {
-    std::vector<analysis::Point2> h;
-    for (const spec::Point2& p : hole) h.push_back({p.x_m, p.y_m});
-    out.holes.push_back(std::move(h));
-  }
-  return out;
-}
-
 // Waits until `done()` or the timeout or a stop request; true if done.
 template <typename F>
 bool WaitFor(F done, double timeout_s, const std::function<bool()>& stop) {
@@ -297,7 +286,7 @@ class TrialRun {
       subject_[slot.id] = slot.mocap_subject;
     }
     try {
-      live_ = std::make_unique<LiveMonitor>(ToAnalysisArena(spec_.arena), spec::AnalysisOptionsFor(spec_).coverage,
+      live_ = std::make_unique<LiveMonitor>(spec_.arena.Floor(), spec::AnalysisOptionsFor(spec_).coverage,
                                             subjects, all_sim_);
     } catch (const std::exception& e) {
       EndWith("error", false);
