@@ -22,8 +22,8 @@ namespace swarm::sim {
 
 // A per-robot parameter drawn once per trial from N(mean, sd) (sd = 0: fixed).
 struct Normal {
-  double mean = 0.0;
-  double sd = 0.0;
+  double mean = 0.0;  // in the parameter's unit
+  double sd = 0.0;    // standard deviation, same unit
   bool operator==(const Normal&) const = default;
 };
 
@@ -149,11 +149,13 @@ struct SimSpec {
   IrSpec ir;
   CameraSpec camera;
   MocapSpec mocap;
-  // Body geometry (data/epuck.md); the controller's own copies are in `controller`.
-  double robot_radius_m = 0.035;
-  double wheel_radius_m = 0.0205;
-  double axle_m = 0.053;
-  uint32_t steps_per_rev = 1000;
+  // Body geometry of the simulated e-puck (the body the world moves and
+  // collides); the controller's nominal copies, for its odometry, are in
+  // `controller`.
+  double robot_radius_m = 0.035;   // m, disc radius: the thesis's 35 mm (a ~70 mm body)
+  double wheel_radius_m = 0.0205;  // m, nominal: a 41 mm wheel (odometry_error's ratios vary the true ones)
+  double axle_m = 0.053;           // m, nominal wheel separation (an e-puck's is 52-53 mm)
+  uint32_t steps_per_rev = 1000;   // stepper steps per wheel revolution (~0.129 mm of travel each)
   // World seed: error draws, sensor noise, mocap noise. In batch mode also
   // the trial seed of the controllers (RobotSeed(seed, id)); in DDS mode the
   // controllers take TrialCommand.seed (the ground station sends the same).
