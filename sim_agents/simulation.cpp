@@ -220,14 +220,9 @@ void Simulation::Join(const Handover& handover) {
     if (i == spec_.robots.size() || !agents_[i]) {
       throw std::invalid_argument("hand-over robot '" + r.robot_id + "': not simulated in this process");
     }
-    agent::Takeover t;
-    t.trial_id = handover.trial_id;
-    t.snapshot = r.controller;
-    t.seed = r.seed;
-    t.t0_ns = handover.t0_ns;
-    t.next_event_seq = r.next_event_seq;
-    t.next_telemetry_seq = r.next_telemetry_seq;
-    agents_[i]->SetTakeover(std::move(t));
+    agents_[i]->SetTakeover({.trial_id = handover.trial_id, .snapshot = r.controller, .seed = r.seed,
+                             .t0_ns = handover.t0_ns, .next_event_seq = r.next_event_seq,
+                             .next_telemetry_seq = r.next_telemetry_seq});
   }
   join_trial_id_ = handover.trial_id;
   t0_ns_ = handover.t0_ns;
