@@ -71,21 +71,12 @@ Point2 ParsePoint(const YamlMap& owner, const YAML::Node& n, const std::string& 
   return p;
 }
 
-double SignedArea(const std::vector<Point2>& poly) {
-  double a = 0.0;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const Point2& p = poly[i];
-    const Point2& q = poly[(i + 1) % poly.size()];
-    a += p.x_m * q.y_m - q.x_m * p.y_m;
-  }
-  return 0.5 * a;
-}
-
 std::vector<Point2> ParsePolygon(const YamlMap& owner, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || n.size() < 3) owner.FailAt(n, key, "expected a polygon: a list of at least 3 [x_m, y_m] points");
   std::vector<Point2> poly;
   for (size_t i = 0; i < n.size(); ++i) poly.push_back(ParsePoint(owner, n[i], key + "[" + std::to_string(i) + "]"));
-  if (std::abs(SignedArea(poly)) < 1e-9) owner.FailAt(n, key, "polygon has zero area");
+  // Checked here too (sim::Arena does) so the message names the YAML line.
+  if (std::abs(sim::SignedArea(sim::ToPolygon(poly))) < 1e-9) owner.FailAt(n, key, "polygon has zero area");
   return poly;
 }
 

@@ -276,6 +276,11 @@ TEST(SpecLoader, PolygonArenaWithObstacle) {
   EXPECT_EQ(e.key().rfind("arena", 0), 0u) << e.what();
   EXPECT_GE(e.line(), 2);
   EXPECT_LE(e.line(), 5);
+  // Three points on a line: refused at the obstacle's own line.
+  const SpecError flat = ErrorOf(ReplaceLine(text, 5, "  obstacles: [[[0.9, 0.4], [1.0, 0.5], [1.1, 0.6]]]"));
+  EXPECT_EQ(flat.key(), "arena.obstacles[0]");
+  EXPECT_EQ(flat.line(), 5);
+  EXPECT_NE(flat.message().find("polygon has zero area"), std::string::npos) << flat.what();
 }
 
 TEST(SpecLoader, WallClearanceDefaultsTo30MmAndIsChecked) {
