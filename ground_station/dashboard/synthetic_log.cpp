@@ -46,7 +46,7 @@ void WriteTestTrialHeader(log::LogWriter& writer, const std::string& trial_id, d
   info.seed = seed;
   info.arena.width_m = width_m;
   info.arena.height_m = height_m;
-  info.arena.outer = {{0.0, 0.0}, {width_m, 0.0}, {width_m, height_m}, {0.0, height_m}};
+  info.arena.outer = PolygonWithHoles::Rectangle(0.0, 0.0, width_m, height_m).vertices;
   info.arena.x_max_m = width_m;
   info.arena.y_max_m = height_m;
   writer.WriteTrial(info, start_ns - 1'000'000'000);
