@@ -79,7 +79,7 @@ analysis::ArenaPolygon LogReader::Arena() {
   Statement q = db_.Prepare("SELECT polygon,x_m,y_m FROM arena ORDER BY polygon,vertex");
   while (q.Step()) {
     const int64_t polygon = q.ColumnInt(0);
-    const analysis::Point2 p{q.ColumnDouble(1), q.ColumnDouble(2)};
+    const Point2 p{q.ColumnDouble(1), q.ColumnDouble(2)};
     if (polygon == 0) {
       arena.vertices.push_back(p);
     } else {

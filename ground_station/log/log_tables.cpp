@@ -309,7 +309,7 @@ class CommandsTable {
 // --- the trial row, its parameters and arena, and its start / stop marks -----
 
 std::string ArenaJson(const spec::Arena& arena) {
-  auto poly = [](const std::vector<spec::Point2>& pts) {
+  auto poly = [](const std::vector<Point2>& pts) {
     std::string out = "[";
     for (size_t i = 0; i < pts.size(); ++i) {
       if (i) out += ',';
@@ -373,7 +373,7 @@ class TrialTable {
   void InsertArena(const spec::Arena& arena) {
     db_.Exec("DELETE FROM arena");
     Statement v = db_.Prepare("INSERT INTO arena(polygon,vertex,x_m,y_m) VALUES(?,?,?,?)");
-    auto put = [&](int polygon, const std::vector<spec::Point2>& pts) {
+    auto put = [&](int polygon, const std::vector<Point2>& pts) {
       for (size_t i = 0; i < pts.size(); ++i) {
         InsertValues(db_, v, polygon, i, pts[i].x_m, pts[i].y_m);
       }
