@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "analysis/option_checks.h"
+#include "idl/wire_names.h"
 
 namespace swarm::analysis {
 
@@ -12,35 +13,6 @@ void EventOptions::Validate() const {
   RequirePositive(near_robot_m, "events.near_robot_m");
   RequirePositive(escape_distance_m, "events.escape_distance_m");
   RequirePositive(max_gap_s, "events.max_gap_s");
-}
-
-const char* EventKindName(wire::EventKind kind) {
-  using K = wire::EventKind;
-  switch (kind) {
-    case K::kObstacleConfirmed: return "OBSTACLE_CONFIRMED";
-    case K::kCameraResult: return "CAMERA_RESULT";
-    case K::kPointStored: return "POINT_STORED";
-    case K::kPointDuplicate: return "POINT_DUPLICATE";
-    case K::kPointEscaped: return "POINT_ESCAPED";
-    case K::kPointForgotten: return "POINT_FORGOTTEN";
-    case K::kRepelObstacle: return "REPEL_OBSTACLE";
-    case K::kRepelBanned: return "REPEL_BANNED";
-    case K::kTrialStart: return "TRIAL_START";
-    case K::kTrialStop: return "TRIAL_STOP";
-    case K::kAgentLost: return "AGENT_LOST";
-    case K::kFault: return "FAULT";
-    case K::kHandover: return "HANDOVER";
-  }
-  return "UNKNOWN";
-}
-
-const char* ObstacleKindName(wire::ObstacleKind kind) {
-  switch (kind) {
-    case wire::ObstacleKind::kRobot: return "ROBOT";
-    case wire::ObstacleKind::kBoundary: return "BOUNDARY";
-    case wire::ObstacleKind::kUnknown: return "UNKNOWN";
-  }
-  return "UNKNOWN";
 }
 
 MemoryActivity CountMemoryActivity(const std::vector<EventSample>& events) {
@@ -163,7 +135,7 @@ RobotEventStats AnalyzeRobotEvents(const std::string& robot_id, const std::vecto
   int64_t escaping_until_ns = INT64_MIN;  // end of the current episode (INT64_MAX: never escaped)
   EscapeEpisode* current = nullptr;
   for (const EventSample& e : events) {
-    ++out.counts[EventKindName(e.kind)];
+    ++out.counts[wire::EnumName(e.kind)];
     if (e.kind == wire::EventKind::kCameraResult) {
       JudgeCollision(e, own_truth, others, options, max_gap_ns, out);
     } else if (e.kind == wire::EventKind::kObstacleConfirmed) {

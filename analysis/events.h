@@ -94,10 +94,6 @@ struct MemoryActivity {
 // Counts `events` (any robots, any order).
 MemoryActivity CountMemoryActivity(const std::vector<EventSample>& events);
 
-// Name of an event kind as stored in the log ("OBSTACLE_CONFIRMED", ...).
-const char* EventKindName(wire::EventKind kind);
-const char* ObstacleKindName(wire::ObstacleKind kind);
-
 // `events`: this robot's events with `t_ns` already on the trial time axis,
 // time-sorted. `own_truth`: this robot's truth track; `others`: every other
 // robot's truth track.

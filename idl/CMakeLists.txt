@@ -44,3 +44,11 @@ if(SWARM_WITH_CYCLONEDDS)
   target_link_libraries(swarm_idl_cyclone PUBLIC CycloneDDS::ddsc)
   set_target_properties(swarm_idl_cyclone PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
+
+# The enum name tables against swarm.idl itself.
+swarm_add_test(idl_test
+  SOURCES wire_names_test.cpp
+  LIBS swarm_wire)
+if(SWARM_BUILD_TESTS)
+  target_compile_definitions(idl_test PRIVATE SWARM_IDL_PATH="${SWARM_IDL}")
+endif()

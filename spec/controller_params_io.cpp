@@ -11,70 +11,9 @@ namespace swarm::spec {
 
 namespace {
 
-template <typename E, size_t N>
-const char* NameOf(E v, const char* const (&names)[N]) {
-  const auto i = static_cast<size_t>(v);
-  return i < N ? names[i] : "INVALID";
-}
-
-template <typename E, size_t N>
-bool Parse(const std::string& name, const char* const (&names)[N], E* out) {
-  for (size_t i = 0; i < N; ++i) {
-    if (name == names[i]) {
-      *out = static_cast<E>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
-// Order = the IDL enumerators' order.
-// The ControllerParams enums' names are the params table's (params_table.h).
-constexpr auto& kRepel = controller::kRepelMethodNames;
-constexpr auto& kOdom = controller::kOdometryModeNames;
-constexpr auto& kOffset = controller::kCollisionOffsetNames;
-constexpr auto& kDebounce = controller::kDebounceModeNames;
-constexpr auto& kBannedTurn = controller::kBannedTurnNames;
-constexpr auto& kEscape = controller::kDeadEndEscapeNames;
-const char* const kFsm[] = {"CHOOSE_ANGLE", "TURNING",     "CHOOSE_STEP", "MOVING",     "DEBOUNCE",
-                            "FACE_OBSTACLE", "CAMERA_WAIT", "REPEL_TURN",  "REPEL_MOVE", "STOPPED"};
-const char* const kEvent[] = {"OBSTACLE_CONFIRMED", "CAMERA_RESULT",  "POINT_STORED", "POINT_DUPLICATE",
-                              "POINT_ESCAPED",      "POINT_FORGOTTEN", "REPEL_OBSTACLE", "REPEL_BANNED",
-                              "TRIAL_START",        "TRIAL_STOP",      "AGENT_LOST",     "FAULT",
-                              "HANDOVER"};
-const char* const kObstacle[] = {"UNKNOWN", "ROBOT", "BOUNDARY"};
-const char* const kCamera[] = {"NONE", "ROBOT", "BOUNDARY", "NEITHER"};
-const char* const kAction[] = {"PREPARE", "START", "STOP", "ABORT"};
-const char* const kKind[] = {"REAL", "SIM"};
-const char* const kState[] = {"IDLE", "READY", "RUNNING", "FINISHED", "FAULT"};
-
 std::string Num(double v) { return JsonNumber(v); }
 
 }  // namespace
-
-// FooName and EnumName of each enum Foo, from its names table.
-#define SWARM_ENUM_NAME(Type, names)                                 \
-  const char* Type##Name(wire::Type v) { return NameOf(v, names); } \
-  const char* EnumName(wire::Type v) { return NameOf(v, names); }
-SWARM_ENUM_NAME(RepelMethod, kRepel)
-SWARM_ENUM_NAME(OdometryMode, kOdom)
-SWARM_ENUM_NAME(CollisionOffset, kOffset)
-SWARM_ENUM_NAME(DebounceMode, kDebounce)
-SWARM_ENUM_NAME(BannedTurn, kBannedTurn)
-SWARM_ENUM_NAME(DeadEndEscape, kEscape)
-SWARM_ENUM_NAME(FsmState, kFsm)
-SWARM_ENUM_NAME(EventKind, kEvent)
-SWARM_ENUM_NAME(ObstacleKind, kObstacle)
-SWARM_ENUM_NAME(CameraClass, kCamera)
-SWARM_ENUM_NAME(TrialAction, kAction)
-SWARM_ENUM_NAME(AgentKind, kKind)
-SWARM_ENUM_NAME(AgentState, kState)
-#undef SWARM_ENUM_NAME
-
-bool ParseFsmState(const std::string& name, wire::FsmState* out) { return Parse(name, kFsm, out); }
-bool ParseEventKind(const std::string& name, wire::EventKind* out) { return Parse(name, kEvent, out); }
-bool ParseObstacleKind(const std::string& name, wire::ObstacleKind* out) { return Parse(name, kObstacle, out); }
-bool ParseCameraClass(const std::string& name, wire::CameraClass* out) { return Parse(name, kCamera, out); }
 
 std::string JsonString(const std::string& s) { return json::JsonQuote(s); }
 std::string JsonNumber(double v) {

@@ -50,16 +50,5 @@ TEST(ControllerParamsIo, JsonStringEscapes) {
   EXPECT_EQ(JsonNumber(1.0 / 0.0), "null");
 }
 
-TEST(ControllerParamsIo, EnumNamesRoundTrip) {
-  wire::FsmState s;
-  ASSERT_TRUE(ParseFsmState(FsmStateName(wire::FsmState::kRepelMove), &s));
-  EXPECT_EQ(s, wire::FsmState::kRepelMove);
-  wire::EventKind k;
-  ASSERT_TRUE(ParseEventKind("AGENT_LOST", &k));
-  EXPECT_EQ(k, wire::EventKind::kAgentLost);
-  EXPECT_FALSE(ParseEventKind("NOPE", &k));
-  EXPECT_STREQ(FsmStateName(static_cast<wire::FsmState>(99)), "INVALID");
-}
-
 }  // namespace
 }  // namespace swarm::spec

@@ -21,24 +21,6 @@
 
 namespace swarm::spec {
 
-const char* SlotModeName(SlotMode mode) {
-  switch (mode) {
-    case SlotMode::kReal: return "real";
-    case SlotMode::kSim: return "sim";
-    case SlotMode::kAuto: return "auto";
-  }
-  return "?";
-}
-
-const char* LostRobotPolicyName(LostRobotPolicy policy) {
-  switch (policy) {
-    case LostRobotPolicy::kReplace: return "replace";
-    case LostRobotPolicy::kContinue: return "continue";
-    case LostRobotPolicy::kAbort: return "abort";
-  }
-  return "?";
-}
-
 namespace {
 
 constexpr double kMaxArena_m = 100.0;
@@ -205,8 +187,7 @@ void ParseRobot(YamlMap m, RobotSlot* slot) {
   slot->id = *m.String("id");
   if (!ValidName(slot->id, false)) m.Fail("id", "robot id must be 1-64 characters of [A-Za-z0-9_-], got '" + slot->id + "'");
   if (!m.Has("mode")) m.Fail("mode", "missing required key");
-  const std::string mode = *m.Choice("mode", {"real", "sim", "auto"});
-  slot->mode = mode == "real" ? SlotMode::kReal : mode == "sim" ? SlotMode::kSim : SlotMode::kAuto;
+  slot->mode = *m.Choice("mode", kSlotModeNames);
   slot->mocap_subject = m.String("mocap_subject").value_or(slot->id);
   if (slot->mocap_subject.empty()) m.Fail("mocap_subject", "must not be empty");
   if (m.Has("start")) {
@@ -439,11 +420,7 @@ TrialSpec Parse(const YAML::Node& root, const std::string& text, const std::stri
   if (HasSection(m, "analysis")) ParseAnalysis(YamlMap(m.Take("analysis"), "analysis", file), spec.arena, &spec.analysis);
   spec.log_path = m.String("log_path").value_or("");
   spec.discovery_timeout_s = m.Quantity("discovery_timeout", Dimension::kTime, 0.0, 3600.0).value_or(spec.discovery_timeout_s);
-  if (auto v = m.Choice("on_robot_lost", {"replace", "continue", "abort"})) {
-    spec.on_robot_lost = *v == "replace"    ? LostRobotPolicy::kReplace
-                         : *v == "continue" ? LostRobotPolicy::kContinue
-                                            : LostRobotPolicy::kAbort;
-  }
+  spec.on_robot_lost = m.Choice("on_robot_lost", kLostRobotPolicyNames).value_or(spec.on_robot_lost);
   spec.coverage_cell_m = m.Quantity("coverage_cell", Dimension::kLength, 1e-3, 0.5).value_or(spec.coverage_cell_m);
   if (m.Has("calibration")) ParseCalibration(m, file, &spec);
   m.RejectUnknown();

@@ -310,7 +310,7 @@ TEST(SpecLoader, OnRobotLostDefaultsToReplaceAndIsChecked) {
             LostRobotPolicy::kContinue);
   EXPECT_EQ(ParseTrialSpec(std::string(kBase) + "on_robot_lost: abort\n", "spec.yaml").on_robot_lost,
             LostRobotPolicy::kAbort);
-  EXPECT_STREQ(LostRobotPolicyName(LostRobotPolicy::kContinue), "continue");
+  EXPECT_STREQ(kLostRobotPolicyNames.Name(LostRobotPolicy::kContinue), "continue");
   const SpecError e = ErrorOf(std::string(kBase) + "on_robot_lost: ignore\n");
   EXPECT_EQ(e.line(), 16);
   EXPECT_EQ(e.key(), "on_robot_lost");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "idl/enum_names.h"
 #include "idl/wire_types.h"
 
 namespace swarm::spec {
@@ -34,6 +35,7 @@ struct Arena : ArenaShape {
 // real: must show up within the discovery timeout; sim: always simulated;
 // auto: real if an agent claims the id in time, else simulated.
 enum class SlotMode { kReal, kSim, kAuto };
+inline constexpr auto kSlotModeNames = MakeEnumNames<SlotMode>("real", "sim", "auto");
 
 struct RobotSlot {
   std::string id;             // robot id, [A-Za-z0-9_-]+
@@ -103,6 +105,7 @@ struct AnalysisSettings {
 // with the same id that goes on from where the robot was; kContinue goes on
 // without it; kAbort ends the trial (stop reason "agent_lost").
 enum class LostRobotPolicy { kReplace, kContinue, kAbort };
+inline constexpr auto kLostRobotPolicyNames = MakeEnumNames<LostRobotPolicy>("replace", "continue", "abort");
 
 struct DdsSettings {
   std::string vendor = "fastdds";  // "fastdds" | "cyclonedds"
@@ -136,8 +139,5 @@ struct TrialSpec {
   std::string calibration_path;
   std::vector<wire::RobotCalibration> calibrations;
 };
-
-const char* SlotModeName(SlotMode mode);  // "real" | "sim" | "auto"
-const char* LostRobotPolicyName(LostRobotPolicy policy);  // "replace" | "continue" | "abort"
 
 }  // namespace swarm::spec

@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "idl/enum_names.h"
 #include "spec/spec_error.h"
 
 namespace swarm::spec {
@@ -42,6 +43,12 @@ class YamlMap {
   std::optional<std::string> String(std::string_view key);
   // One of `choices`; the error lists them.
   std::optional<std::string> Choice(std::string_view key, const std::vector<std::string>& choices);
+  // The same for an enum, spelled as `names` spells it.
+  template <typename E, std::size_t N>
+  std::optional<E> Choice(std::string_view key, const EnumNames<E, N>& names) {
+    const std::optional<std::string> v = Choice(key, std::vector<std::string>(names.names.begin(), names.names.end()));
+    return v ? names.Parse(*v) : std::nullopt;
+  }
 
   // A unit-suffixed quantity: looks for `base` + one of the dimension's
   // suffixes ("impact_range" + "_mm"), converts to SI and checks [lo, hi] in SI.

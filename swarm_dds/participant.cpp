@@ -11,20 +11,9 @@
 
 namespace swarm::dds {
 
-Vendor ParseVendor(std::string_view name) {
-  if (name == "fastdds") return Vendor::kFastDds;
-  if (name == "cyclonedds") return Vendor::kCycloneDds;
-  throw std::invalid_argument("unknown DDS vendor '" + std::string(name) +
-                              "' (expected fastdds or cyclonedds)");
-}
+Vendor ParseVendor(std::string_view name) { return kVendorNames.ParseOrThrow(name, "DDS vendor"); }
 
-std::string_view VendorName(Vendor vendor) {
-  switch (vendor) {
-    case Vendor::kFastDds: return "fastdds";
-    case Vendor::kCycloneDds: return "cyclonedds";
-  }
-  return "unknown";
-}
+std::string_view VendorName(Vendor vendor) { return kVendorNames.Name(vendor, "unknown"); }
 
 namespace detail {
 
@@ -58,21 +47,18 @@ std::unique_ptr<Participant> Participant::Create(const ParticipantOptions& optio
     throw std::invalid_argument("ParticipantOptions.socket_receive_buffer_bytes must be in 0..2^30, got " +
                                 std::to_string(options.socket_receive_buffer_bytes));
   }
-  switch (options.vendor) {
-    case Vendor::kFastDds:
-#ifdef SWARM_WITH_FASTDDS
-      return detail::CreateFastDdsParticipant(options);
-#else
-      throw std::runtime_error("swarm_dds was built without Fast DDS (SWARM_WITH_FASTDDS=OFF)");
-#endif
-    case Vendor::kCycloneDds:
-#ifdef SWARM_WITH_CYCLONEDDS
-      return detail::CreateCycloneDdsParticipant(options);
-#else
-      throw std::runtime_error("swarm_dds was built without Cyclone DDS (SWARM_WITH_CYCLONEDDS=OFF)");
-#endif
+  const bool fast = options.vendor == Vendor::kFastDds;
+  if (!fast && options.vendor != Vendor::kCycloneDds) {
+    throw std::invalid_argument("ParticipantOptions.vendor is not a known vendor");
   }
-  throw std::invalid_argument("ParticipantOptions.vendor is not a known vendor");
+#ifdef SWARM_WITH_FASTDDS
+  if (fast) return detail::CreateFastDdsParticipant(options);
+#endif
+#ifdef SWARM_WITH_CYCLONEDDS
+  if (!fast) return detail::CreateCycloneDdsParticipant(options);
+#endif
+  throw std::runtime_error(fast ? "swarm_dds was built without Fast DDS (SWARM_WITH_FASTDDS=OFF)"
+                                : "swarm_dds was built without Cyclone DDS (SWARM_WITH_CYCLONEDDS=OFF)");
 }
 
 }  // namespace swarm::dds

@@ -17,12 +17,14 @@
 #include <string_view>
 #include <vector>
 
-#include "swarm_dds/topics.h"
+#include "idl/enum_names.h"
 #include "idl/wire_types.h"
+#include "swarm_dds/topics.h"
 
 namespace swarm::dds {
 
 enum class Vendor { kFastDds, kCycloneDds };
+inline constexpr auto kVendorNames = MakeEnumNames<Vendor>("fastdds", "cyclonedds");
 
 // "fastdds" / "cyclonedds". Throws std::invalid_argument naming the bad value.
 Vendor ParseVendor(std::string_view name);

@@ -107,13 +107,4 @@ void ParseTrackerDatagram(std::span<const uint8_t> bytes, ParsedDatagram& out) {
   }
 }
 
-const char* ToString(DatagramError error) {
-  switch (error) {
-    case DatagramError::kNone: return "none";
-    case DatagramError::kTooShort: return "too_short";
-    case DatagramError::kTruncated: return "truncated";
-  }
-  return "unknown";
-}
-
 }  // namespace swarm::vicon

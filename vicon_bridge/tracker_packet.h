@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "idl/enum_names.h"
+
 namespace swarm::vicon {
 
 inline constexpr size_t kDatagramHeaderBytes = 5;   // frame number + item count
@@ -48,6 +50,7 @@ enum class DatagramError {
   kTooShort,     // fewer than the 5 header bytes
   kTruncated,    // an item header or item data runs past the end (incl. lying sizes)
 };
+inline constexpr auto kDatagramErrorNames = MakeEnumNames<DatagramError>("none", "too_short", "truncated");
 
 // Per-item problems: the item is dropped, the rest of the datagram is kept.
 struct ItemDrops {
@@ -70,7 +73,5 @@ struct ParsedDatagram {
 // Parses `bytes` into `out` (cleared first; its vector capacity is reused).
 // Never reads outside `bytes`, never throws for any input.
 void ParseTrackerDatagram(std::span<const uint8_t> bytes, ParsedDatagram& out);
-
-const char* ToString(DatagramError error);
 
 }  // namespace swarm::vicon

@@ -7,6 +7,7 @@
 
 #include "analysis/trial_analysis.h"
 #include "ground_station/log/log_reader.h"
+#include "idl/wire_names.h"
 #include "spec/controller_params_io.h"
 
 namespace swarm::calibrate {
@@ -29,9 +30,9 @@ LogParams ReadParams(log::LogReader& reader, const std::string& path) {
     v.erase(std::remove(v.begin(), v.end(), '"'), v.end());
     if (name == "odometry") {
       have_mode = true;
-      if (v == spec::OdometryModeName(wire::OdometryMode::kEncoder)) {
+      if (v == wire::EnumName(wire::OdometryMode::kEncoder)) {
         p.mode = wire::OdometryMode::kEncoder;
-      } else if (v != spec::OdometryModeName(wire::OdometryMode::kTime)) {
+      } else if (v != wire::EnumName(wire::OdometryMode::kTime)) {
         throw std::invalid_argument(path + ": trial_params.odometry = '" + value + "': expected time or encoder");
       }
     } else if (name == "wheel_radius_m") {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common/json_writer.h"
+#include "idl/wire_names.h"
 #include "spec/controller_params_io.h"
 
 namespace swarm::cli {
@@ -22,7 +23,7 @@ void Value(JsonWriter& j, const T& v) {
   if constexpr (std::is_same_v<T, bool>) {
     j.Bool(v);
   } else if constexpr (std::is_enum_v<T>) {
-    j.String(spec::EnumName(v));
+    j.String(wire::EnumName(v));
   } else if constexpr (std::is_integral_v<T>) {
     j.Int(static_cast<int64_t>(v));
   } else if constexpr (std::is_floating_point_v<T>) {

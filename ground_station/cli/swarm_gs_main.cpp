@@ -25,26 +25,27 @@
 #include <spdlog/spdlog.h>
 
 #include "common/clock.h"
-#include "swarm_dds/dds_cli.h"
 #include "common/logging.h"
 #include "common/signals.h"
 #include "ground_station/calibrate/calibrate_command.h"
+#include "ground_station/cli/json_lines.h"
+#include "ground_station/cli/record_command.h"
 #include "ground_station/dashboard/dashboard_command.h"
 #include "ground_station/dashboard/dashboard_run_observer.h"
 #include "ground_station/export/export_command.h"
 #include "ground_station/keys/keys_command.h"
-#include "ground_station/cli/json_lines.h"
-#include "ground_station/cli/record_command.h"
 #include "ground_station/log/log_writer.h"
 #include "ground_station/log/sqlite_db.h"
 #include "ground_station/orchestrator/agent_directory.h"
 #include "ground_station/orchestrator/report_runner.h"
 #include "ground_station/orchestrator/trial_runner.h"
 #include "ground_station/recorder/recorder.h"
-#include "spec/controller_params_io.h"
-#include "spec/spec_loader.h"
 #include "ground_station/subcommand/subcommand.h"
 #include "ground_station/sweep/sweep_command.h"
+#include "idl/wire_names.h"
+#include "spec/controller_params_io.h"
+#include "spec/spec_loader.h"
+#include "swarm_dds/dds_cli.h"
 #include "swarm_dds/participant.h"
 
 namespace {
@@ -139,8 +140,8 @@ void PrintAgents(const std::vector<orchestrator::AgentRecord>& agents) {
     const wire::AgentStatus& s = r.status;
     char seen[32];
     std::snprintf(seen, sizeof seen, "%.1f s ago", static_cast<double>(now - r.last_seen_ns) * 1e-9);
-    std::printf("%-16s %-5s %-11s %-9s %-18s %-12s %s%s\n", s.robot_id.c_str(), spec::AgentKindName(s.kind),
-                s.dds_vendor.c_str(), r.alive ? spec::AgentStateName(s.state) : "LOST",
+    std::printf("%-16s %-5s %-11s %-9s %-18s %-12s %s%s\n", s.robot_id.c_str(), wire::EnumName(s.kind),
+                s.dds_vendor.c_str(), r.alive ? wire::EnumName(s.state) : "LOST",
                 s.trial_id.empty() ? "-" : s.trial_id.c_str(), seen, s.host.c_str(),
                 r.conflict ? ("  !! " + r.conflict_detail).c_str() : "");
   }

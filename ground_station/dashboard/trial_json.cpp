@@ -7,6 +7,7 @@
 #include "analysis/trial_analysis.h"
 #include "common/clock.h"
 #include "common/json_writer.h"
+#include "idl/wire_names.h"
 #include "spec/controller_params_io.h"
 
 namespace swarm::dashboard {
@@ -194,7 +195,7 @@ void WriteRobot(JsonWriter& w, const TrialModel& m, const std::string& id, const
   const int64_t start_ns = trial && trial->start_ns ? *trial->start_ns : 0;
   w.BeginObject();
   w.Key("robot_id").String(id);
-  w.Key("kind").String(r.in_agents ? spec::AgentKindName(r.agent.info.kind) : "");
+  w.Key("kind").String(r.in_agents ? wire::EnumName(r.agent.info.kind) : "");
   w.Key("dds_vendor").String(r.agent.info.dds_vendor);
   w.Key("slot").String(r.agent.slot);
   w.Key("mocap_subject").String(r.agent.info.mocap_subject.empty() ? id : r.agent.info.mocap_subject);
@@ -359,9 +360,9 @@ std::string EventsJson(const TrialModel& m, int64_t after_id, int limit, const s
   for (const TrialModel::EventItem* e : picked) {
     w.BeginObject();
     w.Key("id").Int(e->id).Key("robot_id").String(e->row.robot_id).Key("seq").Int(e->row.seq);
-    w.Key("t_s").Fixed(common::NsToS(e->t_ns), 3).Key("kind").String(spec::EventKindName(e->row.kind));
-    w.Key("obstacle_kind").String(spec::ObstacleKindName(e->row.obstacle_kind));
-    w.Key("camera_class").String(spec::CameraClassName(e->row.camera_class));
+    w.Key("t_s").Fixed(common::NsToS(e->t_ns), 3).Key("kind").String(wire::EnumName(e->row.kind));
+    w.Key("obstacle_kind").String(wire::EnumName(e->row.obstacle_kind));
+    w.Key("camera_class").String(wire::EnumName(e->row.camera_class));
     w.Key("sensor").Int(e->row.sensor).Key("detail").String(e->row.detail);
     w.EndObject();
   }

@@ -6,8 +6,9 @@
 #include <stdexcept>
 
 #include "common/clock.h"
-#include "spec/controller_params_io.h"
+#include "idl/wire_names.h"
 #include "sim_agents/handover.h"
+#include "spec/controller_params_io.h"
 
 namespace swarm::dashboard {
 std::string ModelOptions::Validate() const {
@@ -153,7 +154,7 @@ void TrialModel::AddTelemetry(const analysis::OdomSample& row) {
   ++r.telemetry_rows;
   r.last_recv_ns = std::max(r.last_recv_ns, row.recv_ns);
   max_recv_ns_ = std::max(max_recv_ns_, row.recv_ns);
-  const std::string state = spec::FsmStateName(row.fsm_state);
+  const std::string state = wire::EnumName(row.fsm_state);
   if (r.fsm_state != state) Touch(&stamps_.robots);
   r.fsm_state = state;
   const size_t segments = r.fsm.segments().size();

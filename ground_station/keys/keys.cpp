@@ -322,31 +322,12 @@ std::string FormatUtc(int64_t unix_s, const char* strftime_format) {
 }
 
 StreamProtection ParseStreamProtection(std::string_view name) {
-  if (name == "authenticated") return StreamProtection::kAuthenticated;
-  if (name == "signed") return StreamProtection::kSigned;
-  if (name == "encrypted") return StreamProtection::kEncrypted;
-  throw std::invalid_argument("unknown stream protection '" + std::string(name) +
-                              "' (expected authenticated, signed or encrypted)");
+  return kStreamProtectionNames.ParseOrThrow(name, "stream protection");
 }
 
-Role ParseRole(std::string_view name) {
-  for (Role r : {Role::kRobot, Role::kGroundStation, Role::kMocap, Role::kSim, Role::kObserver}) {
-    if (RoleName(r) == name) return r;
-  }
-  throw std::invalid_argument("unknown role '" + std::string(name) +
-                              "' (expected robot, ground-station, mocap, sim or observer)");
-}
+Role ParseRole(std::string_view name) { return kRoleNames.ParseOrThrow(name, "role"); }
 
-std::string_view RoleName(Role role) {
-  switch (role) {
-    case Role::kRobot: return "robot";
-    case Role::kGroundStation: return "ground-station";
-    case Role::kMocap: return "mocap";
-    case Role::kSim: return "sim";
-    case Role::kObserver: return "observer";
-  }
-  return "unknown";
-}
+std::string_view RoleName(Role role) { return kRoleNames.Name(role, "unknown"); }
 
 std::string PartitionFor(Role role, const std::string& name) {
   if (role == Role::kRobot) return std::string(dds::kRobotPartitionPrefix) + name;

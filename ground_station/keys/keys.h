@@ -32,9 +32,12 @@
 #include <string_view>
 #include <vector>
 
+#include "idl/enum_names.h"
+
 namespace swarm::keys {
 
 enum class Role { kRobot, kGroundStation, kMocap, kSim, kObserver };
+inline constexpr auto kRoleNames = MakeEnumNames<Role>("robot", "ground-station", "mocap", "sim", "observer");
 
 // "robot" | "ground-station" | "mocap" | "sim" | "observer"; throws
 // std::invalid_argument naming the value.
@@ -45,6 +48,7 @@ std::string_view RoleName(Role role);
 // access control: nothing (only authenticated participants of the lab
 // match), a signature (HMAC) on every sample, or encryption (AES-GCM).
 enum class StreamProtection { kAuthenticated, kSigned, kEncrypted };
+inline constexpr auto kStreamProtectionNames = MakeEnumNames<StreamProtection>("authenticated", "signed", "encrypted");
 
 // "authenticated" | "signed" | "encrypted"; throws std::invalid_argument.
 StreamProtection ParseStreamProtection(std::string_view name);

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "ground_station/log/log_writer.h"
+#include "idl/wire_names.h"
 #include "spec/controller_params_io.h"
 
 namespace swarm::log {
@@ -151,10 +152,12 @@ template <typename T>
 void Read(Statement& q, int i, T& v) {
   v = static_cast<T>(q.ColumnInt(i));
 }
-void Read(Statement& q, int i, wire::FsmState& v) { spec::ParseFsmState(q.ColumnText(i), &v); }
-void Read(Statement& q, int i, wire::EventKind& v) { spec::ParseEventKind(q.ColumnText(i), &v); }
-void Read(Statement& q, int i, wire::ObstacleKind& v) { spec::ParseObstacleKind(q.ColumnText(i), &v); }
-void Read(Statement& q, int i, wire::CameraClass& v) { spec::ParseCameraClass(q.ColumnText(i), &v); }
+// Enumerators are stored by name (wire::EnumName); an unknown name leaves v as it was.
+template <typename E>
+  requires std::is_enum_v<E>
+void Read(Statement& q, int i, E& v) {
+  if (const auto e = wire::NamesOf(v).Parse(q.ColumnText(i))) v = *e;
+}
 
 // The rows of kTruthSelect, kOdomSelect and kEventSelect: columns 1, 2, ...
 // (0 is the id) into the record's fields, in order.

@@ -13,6 +13,7 @@
 
 #include "analysis/wire_samples.h"
 #include "common/strings.h"
+#include "idl/wire_names.h"
 #include "spec/controller_params_io.h"
 
 namespace swarm::log {
@@ -78,7 +79,7 @@ void BindColumns(Statement& q, int& i, const T& v) {
   } else if constexpr (std::is_same_v<T, bool>) {
     q.BindInt(++i, v ? 1 : 0);
   } else if constexpr (std::is_enum_v<T>) {
-    q.BindText(++i, spec::EnumName(v));
+    q.BindText(++i, wire::EnumName(v));
   } else if constexpr (std::is_integral_v<T>) {
     q.BindInt(++i, static_cast<int64_t>(v));
   } else if constexpr (std::is_floating_point_v<T>) {
@@ -400,7 +401,7 @@ class AgentsTable {
             "INSERT INTO agent_kinds(robot_id,kind,mocap_subject,t_ns,recv_ns,reason) VALUES(?,?,?,?,?,?)")) {}
 
   bool Insert(const queued::Slot& r) {
-    return InsertValues(db_, slot_, r.robot_id, spec::SlotModeName(r.slot), r.mocap_subject);
+    return InsertValues(db_, slot_, r.robot_id, spec::kSlotModeNames.Name(r.slot), r.mocap_subject);
   }
   bool Insert(const queued::Lost& r) {
     InsertValues(db_, lost_, r.robot_id);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "idl/wire_names.h"
 #include "spec/controller_params_io.h"
 
 namespace swarm::orchestrator {
@@ -35,7 +36,7 @@ const AgentRecord* FindIn(const std::vector<AgentRecord>& agents, const std::str
 }  // namespace
 
 std::string Describe(const wire::AgentStatus& s) {
-  std::string out = spec::AgentKindName(s.kind);
+  std::string out = wire::EnumName(s.kind);
   out += ' ';
   out += s.dds_vendor.empty() ? "unknown-vendor" : s.dds_vendor;
   out += " on host ";

@@ -27,6 +27,7 @@
 #include "ground_station/orchestrator/sim_process.h"
 #include "ground_station/orchestrator/stand_in.h"
 #include "ground_station/recorder/recorder.h"
+#include "idl/wire_names.h"
 #include "spec/analysis_options.h"
 #include "spec/controller_params_io.h"
 #include "swarm_dds/participant.h"
@@ -329,7 +330,7 @@ class TrialRun {
     rec_->LogAgentLoss(start_ns_);
     for (const std::string& id : robot_ids_) {
       const auto a = directory_.Find(id);
-      writer_->WriteAgentKind(id, a ? spec::AgentKindName(a->status.kind) : "SIM", subject_[id], 0, start_ns_, "start");
+      writer_->WriteAgentKind(id, a ? wire::EnumName(a->status.kind) : "SIM", subject_[id], 0, start_ns_, "start");
     }
     Command(wire::TrialAction::kStart);
     wall_start_ = Clock::now();
@@ -430,7 +431,7 @@ class TrialRun {
     c.seed = spec_.sim.seed;
     c.duration_s = spec_.stop.duration_s;
     c.calibrations = spec_.calibrations;  // each agent applies its own id's entry
-    if (!commands_->Write(c)) spdlog::warn("writing the {} command failed", spec::TrialActionName(action));
+    if (!commands_->Write(c)) spdlog::warn("writing the {} command failed", wire::EnumName(action));
   }
 
   // Liveliness losses reported by the recorder, and running robots whose
@@ -483,7 +484,7 @@ class TrialRun {
         continue;
       }
       const auto a = directory_.Find(id);
-      requests.push_back({id, subject_[id], SlotSubject(id), true, a ? spec::AgentKindName(a->status.kind) : "REAL"});
+      requests.push_back({id, subject_[id], SlotSubject(id), true, a ? wire::EnumName(a->status.kind) : "REAL"});
     }
     if (!requests.empty()) StartStandIns(requests, "agent lost", "agent lost");
   }

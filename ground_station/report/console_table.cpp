@@ -5,6 +5,7 @@
 
 #include "ground_station/report/report.h"
 #include "ground_station/report/report_text.h"
+#include "idl/wire_names.h"
 
 namespace swarm::report {
 
@@ -23,7 +24,7 @@ void PrintSummaryTable(std::ostream& out, const analysis::TrialAnalysis& a, cons
     const auto& ev = r.events;
     const std::string coll = std::to_string(ev.collisions_robot) + "/" + std::to_string(ev.collisions_boundary);
     std::snprintf(line, sizeof line, "%-12s %-4s %7zu %6s %6s %7s %7s %8s %8s %9s %7s %7s%s\n", r.agent.robot_id.c_str(),
-                  KindName(r.agent.kind), al.pairs, Opt("%.3f", al.scale).c_str(), Opt("%.3f", al.scale_whole).c_str(),
+                  wire::EnumName(r.agent.kind), al.pairs, Opt("%.3f", al.scale).c_str(), Opt("%.3f", al.scale_whole).c_str(),
                   Opt("%.0f%%", al.extent_ratio_x, 100).c_str(), Opt("%.0f%%", al.extent_ratio_y, 100).c_str(),
                   Opt("%.3f", al.ate_rmse_m).c_str(), Opt("%.3f", al.drift_per_m).c_str(), coll.c_str(),
                   Opt("%.0f%%", ev.misrecognition_rate, 100).c_str(), Opt("%.1f", ev.escape_mean_s).c_str(),

@@ -7,6 +7,7 @@
 
 #include "ground_station/report/report_file.h"
 #include "ground_station/report/report_text.h"
+#include "idl/wire_names.h"
 
 namespace swarm::report {
 namespace {
@@ -54,7 +55,7 @@ void WriteEventsCsv(const TrialAnalysis& a, const fs::path& dir, ReportFiles& fi
       wire::EventKind::kRepelObstacle,     wire::EventKind::kRepelBanned,   wire::EventKind::kAgentLost,
       wire::EventKind::kFault,             wire::EventKind::kHandover};
   f.out() << "robot_id";
-  for (auto k : kKinds) f.out() << ',' << analysis::EventKindName(k);
+  for (auto k : kKinds) f.out() << ',' << wire::EnumName(k);
   f.out() << ",collisions_robot,collisions_boundary,collisions_unknown,judged,unjudged,truth_boundary,truth_robot,"
              "boundary_as_robot,robot_as_boundary,misrecognition_rate,escape_episodes,escape_never,escape_mean_s,"
              "escape_max_s\n";
@@ -62,7 +63,7 @@ void WriteEventsCsv(const TrialAnalysis& a, const fs::path& dir, ReportFiles& fi
     const auto& ev = r.events;
     f.out() << CsvField(r.agent.robot_id);
     for (auto k : kKinds) {
-      auto it = ev.counts.find(analysis::EventKindName(k));
+      auto it = ev.counts.find(wire::EnumName(k));
       f.out() << ',' << (it == ev.counts.end() ? 0 : it->second);
     }
     f.out() << ',' << ev.collisions_robot << ',' << ev.collisions_boundary << ',' << ev.collisions_unknown << ','
@@ -89,8 +90,8 @@ void WriteCollisionsCsv(const TrialAnalysis& a, const fs::path& dir, ReportFiles
                     [](std::ostream& o, const RobotResult& r) {
                       for (const auto& c : r.events.collisions) {
                         o << CsvField(r.agent.robot_id) << ',' << Num(c.t_s) << ','
-                          << analysis::ObstacleKindName(c.classified) << ',' << (c.judged ? 1 : 0) << ','
-                          << (c.judged ? analysis::ObstacleKindName(c.truth) : "") << ','
+                          << wire::EnumName(c.classified) << ',' << (c.judged ? 1 : 0) << ','
+                          << (c.judged ? wire::EnumName(c.truth) : "") << ','
                           << (c.misrecognised() ? 1 : 0) << ',' << (c.judged ? Num(c.x_m) : "") << ','
                           << (c.judged ? Num(c.y_m) : "") << ',' << Num(c.nearest_robot_m) << '\n';
                       }

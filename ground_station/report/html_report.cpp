@@ -6,6 +6,7 @@
 
 #include "ground_station/report/report_file.h"
 #include "ground_station/report/report_text.h"
+#include "idl/wire_names.h"
 
 namespace swarm::report {
 namespace {
@@ -79,7 +80,7 @@ void WriteLocalisationTable(std::ostream& o, const TrialAnalysis& a) {
     const auto& al = r.alignment;
     std::optional<double> area;
     if (al.extent_ratio_x && al.extent_ratio_y) area = *al.extent_ratio_x * *al.extent_ratio_y;
-    o << "<tr><td>" << Html(r.agent.robot_id) << "</td><td>" << KindName(r.agent.kind) << "</td><td title=\""
+    o << "<tr><td>" << Html(r.agent.robot_id) << "</td><td>" << wire::EnumName(r.agent.kind) << "</td><td title=\""
       << Html(al.detail) << "\">" << analysis::ToString(al.status) << "</td><td>" << al.pairs << "</td><td>"
       << Opt("%.3f", al.scale) << "</td><td>" << Opt("%.3f", al.scale_whole) << "</td><td>"
       << Opt("%.0f %%", al.extent_ratio_x, 100) << "</td><td>"
@@ -106,7 +107,7 @@ void WriteHandoversTable(std::ostream& o, const TrialAnalysis& a) {
       char at[64] = "-";
       if (s.start_W) std::snprintf(at, sizeof at, "(%.3f, %.3f)", s.start_W->x_m, s.start_W->y_m);
       o << "<tr><td>" << Html(r.agent.robot_id) << "</td><td>" << Opt("%.1f", s.t_start_s) << "</td><td>"
-        << Opt("%.1f", s.t_end_s) << "</td><td>" << KindName(s.segment.kind) << "</td><td>"
+        << Opt("%.1f", s.t_end_s) << "</td><td>" << wire::EnumName(s.segment.kind) << "</td><td>"
         << Html(s.segment.mocap_subject) << "</td><td>" << Html(s.segment.reason) << "</td><td>" << at << "</td><td>"
         << Opt("%.3f", s.alignment.scale) << "</td><td>" << Opt("%.3f", s.alignment.ate_rmse_m) << "</td><td>"
         << s.alignment.pairs << "</td></tr>\n";

@@ -46,8 +46,6 @@ std::string Html(const std::string& s) {
   return out;
 }
 
-const char* KindName(wire::AgentKind k) { return k == wire::AgentKind::kSim ? "SIM" : "REAL"; }
-
 std::string CoverageLevelledOffText(const analysis::TrialAnalysis& a) {
   char buf[320];
   std::snprintf(buf, sizeof buf,

@@ -22,9 +22,6 @@ std::string CsvField(const std::string& s);
 // `s` with &, <, > and " escaped for HTML text and attribute values.
 std::string Html(const std::string& s);
 
-// "SIM" or "REAL", as summary.json, report.html and the console table write it.
-const char* KindName(wire::AgentKind k);
-
 // The warning for a C(t) that levelled off below the target (report and terminal).
 std::string CoverageLevelledOffText(const analysis::TrialAnalysis& a);
 

@@ -8,6 +8,7 @@
 #include "common/json_writer.h"
 #include "ground_station/report/report.h"
 #include "ground_station/report/report_text.h"
+#include "idl/wire_names.h"
 
 namespace swarm::report {
 namespace {
@@ -24,7 +25,7 @@ void WriteSegmentsJson(JsonWriter& j, const RobotResult& r) {
   j.Key("segments").BeginArray();
   for (const analysis::SegmentResult& s : r.segments) {
     j.BeginObject();
-    j.Field("kind", KindName(s.segment.kind));
+    j.Field("kind", wire::EnumName(s.segment.kind));
     j.Field("mocap_subject", s.segment.mocap_subject);
     j.Field("reason", s.segment.reason);
     j.Field("t_start_s", s.t_start_s);
@@ -132,7 +133,7 @@ void WriteRobotsJson(JsonWriter& j, const TrialAnalysis& a) {
   for (const RobotResult& r : a.robots) {
     j.Key(r.agent.robot_id).BeginObject();
     WriteAlignmentJson(j, r);
-    j.Field("kind", KindName(r.agent.kind));
+    j.Field("kind", wire::EnumName(r.agent.kind));
     j.Field("dds_vendor", r.agent.dds_vendor);
     j.Field("mocap_subject", r.agent.Subject());
     WriteEventsJson(j, r.events);

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <thread>
 
-#include "robot_agent/controller/event_text.h"
+#include "idl/wire_names.h"
 
 namespace swarm::agent {
 namespace {
@@ -65,7 +65,7 @@ void DdsAgentIo::PublishEvent(const wire::RobotEvent& event) {
   // The sender's witness of every event (the virtual lab's scenarios check
   // that each one reached the log).
   spdlog::debug("event written: trial={} seq={} kind={}", event.trial_id, event.seq,
-                controller::EventKindName(event.kind));
+                wire::LowerName(event.kind));
 }
 
 }  // namespace swarm::agent

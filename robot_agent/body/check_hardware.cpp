@@ -5,7 +5,7 @@
 #include <memory>
 #include <thread>
 
-#include "robot_agent/controller/event_text.h"
+#include "idl/wire_names.h"
 
 namespace swarm::body {
 
@@ -36,7 +36,7 @@ bool CheckCamera(Body& body, std::FILE* out, const CheckHardwareOptions& options
       return false;
     }
     if (f.camera != wire::CameraClass::kNone) {
-      std::fprintf(out, "camera: ok: answered %s after %d ticks\n", std::string(controller::CameraClassName(f.camera)).c_str(), tick);
+      std::fprintf(out, "camera: ok: answered %s after %d ticks\n", wire::LowerName(f.camera).data(), tick);
       return true;
     }
     std::this_thread::sleep_for(kTick);

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "idl/wire_names.h"
 #include "robot_agent/body/replay_body.h"
 #include "robot_agent/controller/controller.h"
 #include "robot_agent/controller/event_text.h"
@@ -35,7 +36,7 @@ std::string RunTrace(const Params& params, uint64_t seed, uint64_t ticks) {
       char line[160];
       std::snprintf(line, sizeof line, "tick=%llu pose=%.6f,%.6f,%.6f state=%s memory=%zu\n",
                     static_cast<unsigned long long>(controller.tick()), step.pose_odom.x_m, step.pose_odom.y_m,
-                    step.pose_odom.yaw_rad, FsmStateName(step.state).data(), controller.memory().size());
+                    step.pose_odom.yaw_rad, wire::LowerName(step.state).data(), controller.memory().size());
       out << line;
     }
     command = step.command;

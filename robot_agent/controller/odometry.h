@@ -28,7 +28,7 @@ class Odometry {
         wheel_radius_m_(wheel_radius_m),
         steps_per_rev_(steps_per_rev),
         calibration_(calibration),
-        calibrated_(!calibration.neutral()) {}
+        calibrated_(!wire::IsNeutral(calibration)) {}
 
   // Time-based (the thesis's): the robot is assumed to do exactly what it was
   // told for dt_s. Forward v = (l + r) / 2, yaw rate w = (r - l) / axle, on a

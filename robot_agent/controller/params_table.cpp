@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "common/angles.h"
+#include "idl/wire_names.h"
 
 namespace swarm::controller {
 namespace {
@@ -39,8 +40,8 @@ constexpr ParamRule AtLeast(double lo, const char* text) { return {lo, false, kI
 constexpr ParamRule Within(double lo, bool lo_open, double hi, bool hi_open, const char* text) {
   return {lo, lo_open, hi, hi_open, text, text};
 }
-template <size_t N>
-constexpr ParamRule Enumerators(const char* const (&)[N]) {
+template <typename E, size_t N>
+constexpr ParamRule Enumerators(const EnumNames<E, N>&) {
   return Within(0.0, false, static_cast<double>(N - 1), false, "unknown enum value");
 }
 
@@ -53,9 +54,9 @@ template <auto Member>
 constexpr ParamField Integer(const char* name, double spec_min, double spec_max, ParamRule rule) {
   return {name, name, ParamKind::kInteger, ParamUnit::kNone, spec_min, spec_max, rule, {}, &Get<Member>, &Set<Member>};
 }
-template <auto Member, size_t N>
-constexpr ParamField Enum(const char* name, const char* spec_key, const char* const (&names)[N]) {
-  return {name, spec_key, ParamKind::kEnum, ParamUnit::kNone, 0.0, 0.0, Enumerators(names), names,
+template <auto Member, typename E, size_t N>
+constexpr ParamField Enum(const char* name, const char* spec_key, const EnumNames<E, N>& names) {
+  return {name, spec_key, ParamKind::kEnum, ParamUnit::kNone, 0.0, 0.0, Enumerators(names), names.names,
           &Get<Member>, &Set<Member>};
 }
 template <auto Member>
@@ -85,24 +86,24 @@ constexpr ParamField kFields[] = {
     Real<&P::impact_range_m>("impact_range_m", "impact_range", U::kMetre, 0.0, 5.0, kPositive),
     Real<&P::memory_time_s>("memory_time_s", "memory_time", U::kSecond, 0.0, 1e5,
                             {0.0, true, 1e7, false, "must be > 0 and finite", "must be <= 1e7 s"}),
-    Enum<&P::repel_method>("repel_method", "repel", kRepelMethodNames),
+    Enum<&P::repel_method>("repel_method", "repel", wire::kRepelMethodNames),
     Real<&P::turn_back_jitter_rad>("turn_back_jitter_rad", "turn_back_jitter", U::kRadian, 0.0, kPi,
                                    Within(0.0, false, kPi, false, "must be in [0, pi]")),
     Real<&P::random_range_width_rad>("random_range_width_rad", "random_range_width", U::kRadian, 0.0, 2.0 * kPi,
                                      Within(0.0, false, 2.0 * kPi, false, "must be in [0, 2 pi]")),
     Real<&P::braitenberg_gain>("braitenberg_gain", "braitenberg_gain", U::kNone, 0.0, 1.0, kNonNegative),
     Bool<&P::banned_repel_boundary>("banned_repel_boundary"),
-    Enum<&P::collision_offset>("collision_offset", "collision_offset", kCollisionOffsetNames),
-    Enum<&P::odometry>("odometry", "odometry", kOdometryModeNames),
+    Enum<&P::collision_offset>("collision_offset", "collision_offset", wire::kCollisionOffsetNames),
+    Enum<&P::odometry>("odometry", "odometry", wire::kOdometryModeNames),
     Real<&P::wheel_radius_m>("wheel_radius_m", "wheel_radius", U::kMetre, 1e-3, 0.5, kPositive),
     Real<&P::axle_m>("axle_m", "axle", U::kMetre, 1e-3, 1.0, kPositive),
     Integer<&P::steps_per_rev>("steps_per_rev", 1, 1000000, AtLeast(1, "must be >= 1")),
-    Enum<&P::debounce_mode>("debounce_mode", "debounce", kDebounceModeNames),
+    Enum<&P::debounce_mode>("debounce_mode", "debounce", wire::kDebounceModeNames),
     Bool<&P::camera_none_robot>("camera_none_robot"),
-    Enum<&P::banned_turn>("banned_turn", "banned_turn", kBannedTurnNames),
+    Enum<&P::banned_turn>("banned_turn", "banned_turn", wire::kBannedTurnNames),
     Real<&P::boundary_distance_m>("boundary_distance_m", "boundary_distance", U::kMetre, 0.0, 5.0, kNonNegative),
     Real<&P::repel_distance_m>("repel_distance_m", "repel_distance", U::kMetre, 0.0, 5.0, kNonNegative),
-    Enum<&P::dead_end_escape>("dead_end_escape", "dead_end_escape", kDeadEndEscapeNames),
+    Enum<&P::dead_end_escape>("dead_end_escape", "dead_end_escape", wire::kDeadEndEscapeNames),
     Integer<&P::escape_repels>("escape_repels", 2, 100, AtLeast(2, "must be >= 2")),
     Real<&P::escape_window_s>("escape_window_s", "escape_window", U::kSecond, 0.01, 1e4, kPositive),
     Real<&P::escape_radius_m>("escape_radius_m", "escape_radius", U::kMetre, 0.0, 5.0, kNonNegative),

@@ -52,14 +52,4 @@ struct ParamField {
 // Every ControllerParams field, in IDL order.
 std::span<const ParamField> ControllerParamFields();
 
-// The enumerator names of the ControllerParams enums without their IDL prefix,
-// in enumerator order (as in ParamField::enumerators).
-inline constexpr const char* kRepelMethodNames[] = {"TURN_BACK", "HEADING", "RANDOM_RANGE", "BRAITENBERG",
-                                                    "SENSOR_TABLE"};
-inline constexpr const char* kOdometryModeNames[] = {"TIME", "ENCODER"};
-inline constexpr const char* kCollisionOffsetNames[] = {"TEXT", "APPENDIX"};
-inline constexpr const char* kDebounceModeNames[] = {"TEXT", "CONSECUTIVE", "APPENDIX"};
-inline constexpr const char* kBannedTurnNames[] = {"REFLECT", "TANGENT", "APPENDIX"};
-inline constexpr const char* kDeadEndEscapeNames[] = {"OFF", "RETREAT"};
-
 }  // namespace swarm::controller

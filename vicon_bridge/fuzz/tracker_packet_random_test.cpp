@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     if (kind < 2) {  // valid datagrams must parse completely
       if (out.error != DatagramError::kNone || static_cast<int>(out.objects.size()) != n_objects) {
         std::fprintf(stderr, "valid datagram %ld not parsed: error=%s objects=%zu/%d\n", i,
-                     swarm::vicon::ToString(out.error), out.objects.size(), n_objects);
+                     swarm::vicon::kDatagramErrorNames.Name(out.error), out.objects.size(), n_objects);
         return 1;
       }
       ++valid_ok;
