@@ -12,14 +12,14 @@
 namespace swarm::analysis {
 
 struct SyntheticTrialOptions {
-  int robots = 5;
-  double duration_s = 600.0;
-  double mocap_hz = 100.0;
-  double telemetry_hz = 20.0;
-  double arena_x_m = 1.5;
+  int robots = 5;                 // r1, r2, ...
+  double duration_s = 600.0;      // trial time from START
+  double mocap_hz = 100.0;        // truth rate, every robot
+  double telemetry_hz = 20.0;     // dead-reckoning rate, every robot
+  double arena_x_m = 1.5;         // arena [0, arena_x_m] x [0, arena_y_m], mocap frame
   double arena_y_m = 1.0;
-  double speed_m_s = 0.1;
-  double robot_radius_m = 0.035;
+  double speed_m_s = 0.1;         // along each straight leg of the walk
+  double robot_radius_m = 0.035;  // keeps the walk this far from the walls
   // Dead reckoning distortion: odom = diag(scale_x, scale_y) * (truth in the
   // robot's start frame), the same for every robot.
   double odom_scale_x = 1.0;

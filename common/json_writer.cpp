@@ -77,24 +77,18 @@ JsonWriter& JsonWriter::Key(std::string_view key) {
   return *this;
 }
 
-void JsonWriter::Open(Scope scope, char bracket) {
+JsonWriter& JsonWriter::Open(Scope scope, char bracket) {
   BeforeValue();
   out_ += bracket;
   stack_.push_back(scope);
   first_.push_back(true);
-}
-
-JsonWriter& JsonWriter::BeginObject() {
-  Open(Scope::kObject, '{');
   return *this;
 }
 
-JsonWriter& JsonWriter::BeginArray() {
-  Open(Scope::kArray, '[');
-  return *this;
-}
+JsonWriter& JsonWriter::BeginObject() { return Open(Scope::kObject, '{'); }
+JsonWriter& JsonWriter::BeginArray() { return Open(Scope::kArray, '['); }
 
-void JsonWriter::Close(Scope scope, char bracket) {
+JsonWriter& JsonWriter::Close(Scope scope, char bracket) {
   if (stack_.empty() || stack_.back() != scope || key_pending_) {
     throw std::logic_error(scope == Scope::kObject ? "JsonWriter: EndObject without an open object"
                                                    : "JsonWriter: EndArray without an open array");
@@ -105,17 +99,11 @@ void JsonWriter::Close(Scope scope, char bracket) {
   if (!empty) Newline();
   out_ += bracket;
   if (stack_.empty() && layout_ == Layout::kIndented) out_ += '\n';
-}
-
-JsonWriter& JsonWriter::EndObject() {
-  Close(Scope::kObject, '}');
   return *this;
 }
 
-JsonWriter& JsonWriter::EndArray() {
-  Close(Scope::kArray, ']');
-  return *this;
-}
+JsonWriter& JsonWriter::EndObject() { return Close(Scope::kObject, '}'); }
+JsonWriter& JsonWriter::EndArray() { return Close(Scope::kArray, ']'); }
 
 JsonWriter& JsonWriter::Null() {
   BeforeValue();

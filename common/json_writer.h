@@ -63,8 +63,8 @@ class JsonWriter {
   void BeforeValue();
   void Separator();  // ',' between elements, then the indented-layout newline
   void Newline();
-  void Open(Scope scope, char bracket);   // Begin*: the bracket, a new scope
-  void Close(Scope scope, char bracket);  // End*: checks the scope, the bracket
+  JsonWriter& Open(Scope scope, char bracket);   // Begin*: the bracket, a new scope
+  JsonWriter& Close(Scope scope, char bracket);  // End*: checks the scope, the bracket
 
   Layout layout_;
   std::string out_;

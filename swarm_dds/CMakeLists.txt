@@ -43,7 +43,7 @@ if(SWARM_BUILD_TESTS)
   target_link_libraries(swarm_dds_test_writer PRIVATE swarm_dds)
 
   swarm_add_test(swarm_dds_test
-    SOURCES topics_test.cpp dds_test.cpp dds_cli_test.cpp
+    SOURCES topics_test.cpp dds_test.cpp dds_cli_test.cpp security_test.cpp
     LIBS swarm_dds swarm_dds_cli
     LABELS dds)
   target_compile_definitions(swarm_dds_test PRIVATE

@@ -144,40 +144,51 @@ SecurityIdentity LoadSecurityIdentity(const std::string& dir) {
   return id;
 }
 
-PropertyList SecurityProperties(Vendor vendor, const SecurityIdentity& id) {
+namespace {
+
+// One of the three builtin plugins of DDS Security (authentication, access
+// control, cryptography) and the files it is given. Both vendors use the same
+// file property names; they differ in how the plugin is chosen (Fast DDS: a
+// builtin name, which also prefixes the file properties; Cyclone: a library
+// and its entry points).
+struct SecurityPlugin {
+  const char* section;        // dds.sec.<section>
+  const char* fast_builtin;   // Fast DDS: builtin.<name>
+  const char* cyclone_lib;    // Cyclone: libdds_security_<lib>.so
+  const char* cyclone_entry;  // Cyclone: init_<entry>, finalize_<entry>
+  std::vector<std::pair<const char*, std::string>> files;  // property name, path
+};
+
+void AddPlugin(Vendor vendor, const SecurityPlugin& p, PropertyList& out) {
+  const std::string section = std::string("dds.sec.") + p.section;
+  std::string file_prefix = section + ".";
   if (vendor == Vendor::kFastDds) {
-    return {
-        {"dds.sec.auth.plugin", "builtin.PKI-DH"},
-        {"dds.sec.auth.builtin.PKI-DH.identity_ca", FileUri(vendor, id.identity_ca)},
-        {"dds.sec.auth.builtin.PKI-DH.identity_certificate", FileUri(vendor, id.certificate)},
-        {"dds.sec.auth.builtin.PKI-DH.private_key", FileUri(vendor, id.private_key)},
-        {"dds.sec.access.plugin", "builtin.Access-Permissions"},
-        {"dds.sec.access.builtin.Access-Permissions.permissions_ca", FileUri(vendor, id.permissions_ca)},
-        {"dds.sec.access.builtin.Access-Permissions.governance", FileUri(vendor, id.governance)},
-        {"dds.sec.access.builtin.Access-Permissions.permissions", FileUri(vendor, id.permissions)},
-        {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
-    };
+    out.emplace_back(section + ".plugin", std::string("builtin.") + p.fast_builtin);
+    file_prefix += std::string("builtin.") + p.fast_builtin + ".";
+  } else {
+    // Cyclone loads the plugins by path: Debian ships them outside the
+    // linker's search path (the libddsc0debian folder, found at build time).
+    const std::string lib = std::string(SWARM_CYCLONE_SECURITY_DIR) + (*SWARM_CYCLONE_SECURITY_DIR ? "/" : "");
+    out.emplace_back(section + ".library.path", lib + "libdds_security_" + p.cyclone_lib + ".so");
+    out.emplace_back(section + ".library.init", std::string("init_") + p.cyclone_entry);
+    out.emplace_back(section + ".library.finalize", std::string("finalize_") + p.cyclone_entry);
   }
-  // Cyclone loads the plugins by path: Debian ships them outside the
-  // linker's search path (the libddsc0debian folder, found at build time).
-  const std::string lib = std::string(SWARM_CYCLONE_SECURITY_DIR) + (*SWARM_CYCLONE_SECURITY_DIR ? "/" : "");
-  return {
-      {"dds.sec.auth.library.path", lib + "libdds_security_auth.so"},
-      {"dds.sec.auth.library.init", "init_authentication"},
-      {"dds.sec.auth.library.finalize", "finalize_authentication"},
-      {"dds.sec.auth.identity_ca", FileUri(vendor, id.identity_ca)},
-      {"dds.sec.auth.identity_certificate", FileUri(vendor, id.certificate)},
-      {"dds.sec.auth.private_key", FileUri(vendor, id.private_key)},
-      {"dds.sec.access.library.path", lib + "libdds_security_ac.so"},
-      {"dds.sec.access.library.init", "init_access_control"},
-      {"dds.sec.access.library.finalize", "finalize_access_control"},
-      {"dds.sec.access.permissions_ca", FileUri(vendor, id.permissions_ca)},
-      {"dds.sec.access.governance", FileUri(vendor, id.governance)},
-      {"dds.sec.access.permissions", FileUri(vendor, id.permissions)},
-      {"dds.sec.crypto.library.path", lib + "libdds_security_crypto.so"},
-      {"dds.sec.crypto.library.init", "init_crypto"},
-      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+  for (const auto& [name, path] : p.files) out.emplace_back(file_prefix + name, FileUri(vendor, path));
+}
+
+}  // namespace
+
+PropertyList SecurityProperties(Vendor vendor, const SecurityIdentity& id) {
+  const SecurityPlugin plugins[] = {
+      {"auth", "PKI-DH", "auth", "authentication",
+       {{"identity_ca", id.identity_ca}, {"identity_certificate", id.certificate}, {"private_key", id.private_key}}},
+      {"access", "Access-Permissions", "ac", "access_control",
+       {{"permissions_ca", id.permissions_ca}, {"governance", id.governance}, {"permissions", id.permissions}}},
+      {"crypto", "AES-GCM-GMAC", "crypto", "crypto", {}},
   };
+  PropertyList out;
+  for (const SecurityPlugin& p : plugins) AddPlugin(vendor, p, out);
+  return out;
 }
 
 bool WriterMayClaim(std::string_view writer_partition, std::string_view key) {

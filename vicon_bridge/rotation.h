@@ -21,10 +21,8 @@ namespace swarm::vicon {
 
 // Unit quaternion, Hamilton convention, (x, y, z, w) with w >= 0.
 struct Quaternion {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-  double w = 1.0;
+  double x = 0.0, y = 0.0, z = 0.0;  // vector part: sin(angle / 2) * unit axis
+  double w = 1.0;                    // scalar part: cos(angle / 2)
 };
 
 Quaternion QuaternionFromViconEulerXyz(double rx_rad, double ry_rad, double rz_rad);

@@ -6,14 +6,19 @@
 
 namespace swarm::vicon {
 
+void StreamStats::Intervals::Add(double interval_ns) {
+  ++n;
+  const double delta = interval_ns - mean_ns;
+  mean_ns += delta / static_cast<double>(n);
+  m2_ns2 += delta * (interval_ns - mean_ns);
+  min_ns = n == 1 ? interval_ns : std::min(min_ns, interval_ns);
+  max_ns = n == 1 ? interval_ns : std::max(max_ns, interval_ns);
+}
+
 void StreamStats::OnDatagram(const ParsedDatagram& d, size_t bytes, int64_t recv_ns) {
-  if (!window_started_) {
-    window_started_ = true;
-    window_start_ns_ = recv_ns;
-    window_dropped_start_ = totals_.Dropped();
-  }
+  if (!window_.started) window_ = {.started = true, .start_ns = recv_ns, .dropped_at_start = totals_.Dropped()};
   ++totals_.datagrams;
-  ++window_datagrams_;
+  ++window_.datagrams;
   totals_.bytes += bytes;
   switch (d.error) {
     case DatagramError::kTooShort: ++totals_.rejected_too_short; return;
@@ -34,15 +39,9 @@ void StreamStats::OnDatagram(const ParsedDatagram& d, size_t bytes, int64_t recv
   } else if (frame > newest_frame_) {
     const uint64_t skipped = frame - newest_frame_ - 1;
     totals_.frame_gaps += skipped;
-    window_gaps_ += skipped;
-    const double interval_ns =
-        static_cast<double>(recv_ns - newest_frame_recv_ns_) / static_cast<double>(frame - newest_frame_);
-    ++n_intervals_;
-    const double delta = interval_ns - mean_interval_ns_;
-    mean_interval_ns_ += delta / static_cast<double>(n_intervals_);
-    m2_interval_ += delta * (interval_ns - mean_interval_ns_);
-    min_interval_ns_ = n_intervals_ == 1 ? interval_ns : std::min(min_interval_ns_, interval_ns);
-    max_interval_ns_ = n_intervals_ == 1 ? interval_ns : std::max(max_interval_ns_, interval_ns);
+    window_.gaps += skipped;
+    window_.intervals.Add(static_cast<double>(recv_ns - newest_frame_recv_ns_) /
+                          static_cast<double>(frame - newest_frame_));
   } else if (frame == newest_frame_) {
     return;  // another datagram of the current frame
   } else if (newest_frame_ - frame > kFrameResetThreshold) {
@@ -54,30 +53,25 @@ void StreamStats::OnDatagram(const ParsedDatagram& d, size_t bytes, int64_t recv
   newest_frame_ = frame;
   newest_frame_recv_ns_ = recv_ns;
   ++totals_.frames;
-  ++window_frames_;
+  ++window_.frames;
 }
 
 StreamWindow StreamStats::TakeWindow(int64_t now_ns) {
   StreamWindow w;
-  if (window_started_) {
-    w.duration_s = static_cast<double>(now_ns - window_start_ns_) * 1e-9;
-    w.frames = window_frames_;
-    w.datagrams = window_datagrams_;
-    w.frame_gaps = window_gaps_;
-    w.dropped = totals_.Dropped() - window_dropped_start_;
+  if (window_.started) {
+    const Intervals& in = window_.intervals;
+    w.duration_s = static_cast<double>(now_ns - window_.start_ns) * 1e-9;
+    w.frames = window_.frames;
+    w.datagrams = window_.datagrams;
+    w.frame_gaps = window_.gaps;
+    w.dropped = totals_.Dropped() - window_.dropped_at_start;
     if (w.duration_s > 0) w.frame_rate_hz = static_cast<double>(w.frames) / w.duration_s;
-    if (n_intervals_ > 0) {
-      w.jitter_rms_ms = std::sqrt(m2_interval_ / static_cast<double>(n_intervals_)) * 1e-6;
-      w.jitter_max_ms =
-          std::max(max_interval_ns_ - mean_interval_ns_, mean_interval_ns_ - min_interval_ns_) * 1e-6;
+    if (in.n > 0) {
+      w.jitter_rms_ms = std::sqrt(in.m2_ns2 / static_cast<double>(in.n)) * 1e-6;
+      w.jitter_max_ms = std::max(in.max_ns - in.mean_ns, in.mean_ns - in.min_ns) * 1e-6;
     }
   }
-  window_started_ = true;
-  window_start_ns_ = now_ns;
-  window_frames_ = window_datagrams_ = window_gaps_ = 0;
-  window_dropped_start_ = totals_.Dropped();
-  n_intervals_ = 0;
-  mean_interval_ns_ = m2_interval_ = min_interval_ns_ = max_interval_ns_ = 0.0;
+  window_ = {.started = true, .start_ns = now_ns, .dropped_at_start = totals_.Dropped()};
   return w;
 }
 

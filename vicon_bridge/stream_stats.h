@@ -18,17 +18,19 @@
 
 namespace swarm::vicon {
 
+// Totals since the bridge started. Whole datagrams rejected
+// (DatagramError) and items dropped (ItemDrops) are counted by their reason.
 struct StreamCounters {
-  uint64_t datagrams = 0;
-  uint64_t bytes = 0;
-  uint64_t rejected_too_short = 0;
-  uint64_t rejected_truncated = 0;
-  uint64_t datagrams_with_trailing_bytes = 0;
+  uint64_t datagrams = 0;              // received, valid or not
+  uint64_t bytes = 0;                  // their payload bytes
+  uint64_t rejected_too_short = 0;     // DatagramError::kTooShort
+  uint64_t rejected_truncated = 0;     // DatagramError::kTruncated
+  uint64_t datagrams_with_trailing_bytes = 0;  // bytes after the last item (ignored, objects kept)
   uint64_t empty_datagrams = 0;        // zero items declared
   uint64_t items_unknown_id = 0;       // skipped by size (not an error)
-  uint64_t items_bad_size = 0;
-  uint64_t items_bad_name = 0;
-  uint64_t items_non_finite = 0;
+  uint64_t items_bad_size = 0;         // ItemDrops::bad_object_size
+  uint64_t items_bad_name = 0;         // ItemDrops::bad_name
+  uint64_t items_non_finite = 0;       // ItemDrops::non_finite
   uint64_t objects = 0;                // valid objects parsed
   uint64_t frames = 0;                 // distinct increasing frame numbers
   uint64_t frame_gaps = 0;             // frame numbers never seen
@@ -39,13 +41,14 @@ struct StreamCounters {
   }
 };
 
+// One window (TakeWindow); the figures are defined at the top of this file.
 struct StreamWindow {
-  double duration_s = 0.0;
-  uint64_t frames = 0;
-  uint64_t datagrams = 0;
-  uint64_t frame_gaps = 0;
-  uint64_t dropped = 0;
-  double frame_rate_hz = 0.0;
+  double duration_s = 0.0;     // receive time the window spans
+  uint64_t frames = 0;         // distinct new frames
+  uint64_t datagrams = 0;      // datagrams received
+  uint64_t frame_gaps = 0;     // frame numbers skipped
+  uint64_t dropped = 0;        // StreamCounters::Dropped() within the window
+  double frame_rate_hz = 0.0;  // frames / duration_s
   double jitter_rms_ms = 0.0;
   double jitter_max_ms = 0.0;
 };
@@ -66,19 +69,22 @@ class StreamStats {
   uint64_t newest_frame_ = 0;
   int64_t newest_frame_recv_ns_ = 0;
 
-  // Window state.
-  int64_t window_start_ns_ = 0;
-  bool window_started_ = false;
-  uint64_t window_frames_ = 0;
-  uint64_t window_datagrams_ = 0;
-  uint64_t window_gaps_ = 0;
-  uint64_t window_dropped_start_ = 0;
-  // Per-frame receive intervals (ns) for jitter, Welford.
-  uint64_t n_intervals_ = 0;
-  double mean_interval_ns_ = 0.0;
-  double m2_interval_ = 0.0;
-  double min_interval_ns_ = 0.0;
-  double max_interval_ns_ = 0.0;
+  // Per-frame receive intervals (ns) for the jitter: mean and M2 by
+  // Welford's update, min and max.
+  struct Intervals {
+    uint64_t n = 0;
+    double mean_ns = 0.0, m2_ns2 = 0.0, min_ns = 0.0, max_ns = 0.0;
+    void Add(double interval_ns);
+  };
+  // What the current window has counted since it started.
+  struct Window {
+    bool started = false;
+    int64_t start_ns = 0;
+    uint64_t frames = 0, datagrams = 0, gaps = 0;
+    uint64_t dropped_at_start = 0;  // totals_.Dropped() when it started
+    Intervals intervals;
+  };
+  Window window_;
 };
 
 }  // namespace swarm::vicon

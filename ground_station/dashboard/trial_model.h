@@ -56,14 +56,11 @@ struct ModelOptions {
   std::string Validate() const;
 };
 
-// Last-change stamps, one per resource the page fetches.
+// Last-change stamps, one per resource the page fetches (/api/<name>): the
+// model-wide change counter at that resource's newest change, so the page
+// fetches only the resources whose stamp moved.
 struct ResourceStamps {
-  uint64_t coverage = 0;
-  uint64_t tracks = 0;
-  uint64_t robots = 0;
-  uint64_t events = 0;
-  uint64_t fsm = 0;
-  uint64_t trial = 0;
+  uint64_t coverage = 0, tracks = 0, robots = 0, events = 0, fsm = 0, trial = 0;
   bool operator==(const ResourceStamps&) const = default;
 };
 
