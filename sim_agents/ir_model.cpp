@@ -7,7 +7,7 @@ namespace swarm::sim {
 
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-// data/epuck.md "IR proximity sensors".
+// docs/epuck.md "IR proximity sensors".
 constexpr std::array<double, 10> kDistanceM = {0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07};
 constexpr std::array<double, 10> kValue = {4095, 2133, 1466, 601, 384, 235, 158, 120, 104, 67};
 constexpr std::array<double, 10> kNoise = {0.002, 0.003, 0.007, 0.041, 0.015, 0.024, 0.029, 0.042, 0.031, 0.049};

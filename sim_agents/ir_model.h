@@ -1,6 +1,6 @@
 // IR proximity response of an e-puck sensor: raw value against the distance
 // from the sensor to the reflecting surface, from the calibration table of
-// data/epuck.md (linear interpolation), with its relative noise.
+// docs/epuck.md (linear interpolation), with its relative noise.
 #pragma once
 
 #include <array>
@@ -12,7 +12,7 @@
 namespace swarm::sim {
 
 // e-puck IR bearings from the heading, counter-clockwise positive, radians
-// (data/epuck.md: -17.2, -45.8, -90, -151.5, 151.5, 90, 45.8, 17.2 deg).
+// (docs/epuck.md: -17.2, -45.8, -90, -151.5, 151.5, 90, 45.8, 17.2 deg).
 extern const std::array<double, 8> kIrBearingRad;
 
 class IrModel {

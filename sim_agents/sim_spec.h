@@ -108,7 +108,7 @@ struct OdometryErrorSpec {
 };
 
 struct IrSpec {
-  // kWebots: one ray per sensor, data/epuck.md's table (200 at about 3.5 cm).
+  // kWebots: one ray per sensor, docs/epuck.md's table (200 at about 3.5 cm).
   // kThesis: the thesis robot's response, beam cones, light dependence and
   // spikes (ThesisIrModel, README "IR profiles").
   enum class Profile { kWebots, kThesis };

@@ -1,4 +1,4 @@
-// Reader for Vicon Tracker and Nexus CSV trajectory exports (data/epuck.md).
+// Reader for Vicon Tracker and Nexus CSV trajectory exports (docs/epuck.md).
 //
 // Tracker:                               Nexus:
 //   Objects                                Segments        (or Trajectories)

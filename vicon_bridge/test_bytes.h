@@ -1,5 +1,5 @@
 // Test-only little-endian byte writer for building Tracker datagrams byte by
-// byte from the documented layout (data/epuck.md), independently of the parser.
+// byte from the documented layout (docs/epuck.md), independently of the parser.
 #pragma once
 
 #include <cstdint>

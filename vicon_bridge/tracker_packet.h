@@ -1,4 +1,4 @@
-// Parser for the Vicon Tracker "UDP object stream" datagram (data/epuck.md).
+// Parser for the Vicon Tracker "UDP object stream" datagram (docs/epuck.md).
 //
 // Layout (little-endian, packed; every field read byte by byte, no casts):
 //   0   uint32 frame number

@@ -1,6 +1,6 @@
 // The e-puck2's I2C packets as the Pi-puck exchanges them with the robot's
 // main processor (I2C slave at address 0x1F, bus 12 on current Pi-puck
-// images, bus 4 on older ones; ../../shared/data/epuck.md): one transaction
+// images, bus 4 on older ones; docs/epuck.md): one transaction
 // is a write of the actuator packet then a read of the sensor packet, at up
 // to 20 Hz. Each packet ends with the XOR of its data bytes. Multi-byte
 // fields are little-endian.
@@ -17,7 +17,7 @@
 //   41-42 left step counter, int16 (wraps)            43-44 right
 //   45  TV remote (RC5) byte          46 reserved       47 checksum
 // Some firmware and libraries describe a 46-byte sensor packet (no
-// reserved byte); epuck.md's 47 is used here.
+// reserved byte); docs/epuck.md's 47 is used here.
 #pragma once
 
 #include <array>

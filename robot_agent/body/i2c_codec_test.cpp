@@ -1,5 +1,5 @@
 // The e-puck2 I2C packets against buffers written out by hand from the
-// layout in i2c_codec.h (epuck.md).
+// layout in i2c_codec.h (docs/epuck.md).
 #include "robot_agent/body/i2c_codec.h"
 
 #include <gtest/gtest.h>
