@@ -22,6 +22,7 @@
 
 #include "common/clock.h"
 #include "common/child_process.h"
+#include "common/test_util.h"
 #include "swarm_dds/participant.h"
 #include "vicon_bridge/bridge.h"
 #include "vicon_bridge/test_bytes.h"
@@ -75,15 +76,6 @@ std::unique_ptr<dds::Participant> Join(dds::Vendor vendor, int domain) {
 }
 
 
-template <typename Pred>
-bool WaitUntil(Pred pred, std::chrono::milliseconds timeout = 20s) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
 
 void RunEndToEnd(dds::Vendor writer_vendor, dds::Vendor reader_vendor, int domain) {
   auto pub = Join(writer_vendor, domain);
@@ -91,7 +83,7 @@ void RunEndToEnd(dds::Vendor writer_vendor, dds::Vendor reader_vendor, int domai
   PoseCollector collector;
   dds::Reader<wire::MocapPose> reader(*sub, collector.Callbacks());
   dds::Writer<wire::MocapPose> writer(*pub);
-  ASSERT_TRUE(WaitUntil([&] { return writer.MatchedReaders() > 0 && reader.MatchedWriters() > 0; }));
+  ASSERT_TRUE(common::testing::PollUntil([&] { return writer.MatchedReaders() > 0 && reader.MatchedWriters() > 0; }, 20s));
 
   UdpBridgeOptions options;
   options.udp.bind_address = "127.0.0.1";

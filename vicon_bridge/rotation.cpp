@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/angles.h"
+
 namespace swarm::vicon {
 namespace {
 
@@ -28,11 +30,12 @@ Quaternion QuaternionFromViconEulerXyz(double rx_rad, double ry_rad, double rz_r
 }
 
 double YawFromQuaternion(const Quaternion& q) {
-  // First column of R: the body x axis in world coordinates.
+  // First column of R: the body x axis in world coordinates. Its heading
+  // (common::QuaternionYaw, the same atan2) is undefined when it is vertical.
   const double r00 = 1.0 - 2.0 * (q.y * q.y + q.z * q.z);
   const double r10 = 2.0 * (q.x * q.y + q.w * q.z);
   if (std::hypot(r00, r10) < 1e-12) return 0.0;
-  return std::atan2(r10, r00);
+  return QuaternionYaw(q.x, q.y, q.z, q.w);
 }
 
 void RotateVector(const Quaternion& q, const double v[3], double out[3]) {

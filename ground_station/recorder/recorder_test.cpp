@@ -7,6 +7,7 @@
 
 #include "common/clock.h"
 #include "ground_station/log/log_reader.h"
+#include "common/test_util.h"
 #include "ground_station/log/log_test_util.h"
 
 namespace swarm::recorder {
@@ -17,13 +18,8 @@ using log::testing::MakeTelemetry;
 using log::testing::TempLog;
 
 template <typename F>
-bool Eventually(F f, double timeout_s = 10.0) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (f()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return f();
+bool Eventually(F f) {
+  return common::testing::PollUntil(f, std::chrono::seconds(10));
 }
 
 // Cyclone DDS publishers and a Fast DDS recorder: the log holds every

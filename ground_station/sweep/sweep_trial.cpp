@@ -33,17 +33,6 @@ std::vector<std::string> MetricColumns(MetricKind kind) {
 
 namespace {
 
-analysis::ArenaPolygon ArenaOf(const spec::TrialSpec& spec) {
-  analysis::ArenaPolygon a;
-  for (const spec::Point2& p : spec.arena.outer) a.vertices.push_back({p.x_m, p.y_m});
-  for (const auto& hole : spec.arena.obstacles) {
-    std::vector<analysis::Point2> h;
-    for (const spec::Point2& p : hole) h.push_back({p.x_m, p.y_m});
-    a.holes.push_back(std::move(h));
-  }
-  return a;
-}
-
 sim::SimSpec SimSpecOf(const spec::TrialSpec& spec) {
   std::vector<std::string> ids;
   for (const spec::RobotSlot& s : spec.robots) ids.push_back(s.id);
@@ -68,7 +57,7 @@ Collected Run(const spec::TrialSpec& spec, Keep keep) {
   const bool collect_all = keep == Keep::kAll;
   const sim::SimSpec sim_spec = SimSpecOf(spec);
   Collected c;
-  c.data.arena = ArenaOf(spec);
+  c.data.arena = spec.arena.Floor();
   for (const sim::RobotSpec& r : sim_spec.robots) {
     analysis::AgentInfo a;
     a.robot_id = r.id;
