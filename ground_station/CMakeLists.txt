@@ -65,6 +65,7 @@ swarm_add_test(ground_station_test
     orchestrator/stand_in_test.cpp
     orchestrator/trial_runner_test.cpp
     orchestrator/secured_trial_test.cpp
+    orchestrator/silence_watch_test.cpp
     cli/json_lines_test.cpp
     cli/swarm_gs_test.cpp
   LIBS swarm_spec swarm_log swarm_recorder swarm_orchestrator swarm_common swarm_dds_cli

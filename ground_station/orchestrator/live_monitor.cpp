@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/clock.h"
+
 namespace swarm::orchestrator {
 
 LiveMonitor::LiveMonitor(const analysis::ArenaPolygon& arena, const analysis::CoverageOptions& options,
@@ -29,7 +31,7 @@ void LiveMonitor::OnTelemetry(const wire::Telemetry& telemetry, int64_t recv_ns)
   if (start_recv_ns_ < 0 || recv_ns < start_recv_ns_) return;
   if (telemetry.fsm_state == wire::FsmState::kStopped && telemetry.t_ns == 0) return;  // not started yet
   ++telemetry_counts_[telemetry.robot_id];
-  last_telemetry_recv_ns_[telemetry.robot_id] = recv_ns;
+  last_telemetry_arrival_ns_[telemetry.robot_id] = common::MonotonicNowNs();
   trial_time_ns_ = std::max(trial_time_ns_, telemetry.t_ns);
 }
 
@@ -57,9 +59,9 @@ std::map<std::string, uint64_t> LiveMonitor::telemetry_counts() const {
 
 namespace swarm::orchestrator {
 
-std::map<std::string, int64_t> LiveMonitor::last_telemetry_recv_ns() const {
+std::map<std::string, int64_t> LiveMonitor::last_telemetry_arrival_ns() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return last_telemetry_recv_ns_;
+  return last_telemetry_arrival_ns_;
 }
 
 }  // namespace swarm::orchestrator

@@ -39,8 +39,9 @@ class LiveMonitor {
   double trial_time_s() const;
   // Telemetry samples of the current trial seen, per robot.
   std::map<std::string, uint64_t> telemetry_counts() const;
-  // Recorder clock of each robot's last telemetry sample.
-  std::map<std::string, int64_t> last_telemetry_recv_ns() const;
+  // When each robot's last telemetry sample arrived, CLOCK_MONOTONIC ns (for
+  // the silence watch: a wall clock step must not make robots look silent).
+  std::map<std::string, int64_t> last_telemetry_arrival_ns() const;
 
  private:
   mutable std::mutex mutex_;
@@ -50,7 +51,7 @@ class LiveMonitor {
   int64_t start_recv_ns_ = -1;
   int64_t trial_time_ns_ = 0;
   std::map<std::string, uint64_t> telemetry_counts_;
-  std::map<std::string, int64_t> last_telemetry_recv_ns_;
+  std::map<std::string, int64_t> last_telemetry_arrival_ns_;
 };
 
 }  // namespace swarm::orchestrator

@@ -24,6 +24,7 @@
 #include "ground_station/orchestrator/agent_directory.h"
 #include "ground_station/orchestrator/live_monitor.h"
 #include "ground_station/orchestrator/report_runner.h"
+#include "ground_station/orchestrator/silence_watch.h"
 #include "ground_station/orchestrator/sim_process.h"
 #include "ground_station/orchestrator/stand_in.h"
 #include "ground_station/recorder/recorder.h"
@@ -444,22 +445,28 @@ class TrialRun {
       for (const std::string& id : lost_now_) spdlog::warn("agent '{}' lost (liveliness): logged as AGENT_LOST", id);
       lost.swap(lost_now_);
     }
-    // A running robot whose telemetry stops for this long is lost, even if DDS
-    // liveliness does not say so (observed with Fast DDS 2.9 for an agent
-    // killed while streaming).
-    constexpr int64_t kSilentNs = 2'000'000'000;
-    const int64_t now_ns = common::RealtimeNowNs();
-    for (const auto& [id, last_ns] : live_->last_telemetry_recv_ns()) {
+    // A running robot whose telemetry stops for 2 s (silence_) is lost, even
+    // if DDS liveliness does not say so (observed with Fast DDS 2.9 for an
+    // agent killed while streaming).
+    const int64_t now_ns = common::MonotonicNowNs();
+    if (const int64_t paused_ns = silence_.BeginRound(now_ns)) {
+      spdlog::warn("the ground station did not watch the robots for {:.1f} s (busy, stopped or the machine stalled): "
+                   "the robots' silence is timed from now",
+                   static_cast<double>(paused_ns) * 1e-9);
+    }
+    for (const auto& [id, last_ns] : live_->last_telemetry_arrival_ns()) {
       // A stand-in on its way: silent until its process has joined.
       if (const auto g = standin_grace_ns_.find(id); g != standin_grace_ns_.end() && now_ns < g->second) continue;
       const auto a = directory_.Find(id);
       const bool running = a && a->alive && a->status.state == wire::AgentState::kRunning;
-      if (running && now_ns - last_ns > kSilentNs && silent_.insert(id).second) {
-        spdlog::warn("agent '{}' lost: no telemetry for {:.1f} s: logged as AGENT_LOST", id, (now_ns - last_ns) * 1e-9);
-        directory_.OnLost(id, now_ns);
-        writer_->WriteAgentLost(id, now_ns - start_ns_, now_ns, "no telemetry for 2 s while running");
+      if (running && silence_.Silent(last_ns, now_ns) && silent_.insert(id).second) {
+        spdlog::warn("agent '{}' lost: no telemetry for {:.1f} s: logged as AGENT_LOST", id,
+                     static_cast<double>(silence_.SilenceNs(last_ns, now_ns)) * 1e-9);
+        const int64_t recv_ns = common::RealtimeNowNs();
+        directory_.OnLost(id, recv_ns);
+        writer_->WriteAgentLost(id, recv_ns - start_ns_, recv_ns, "no telemetry for 2 s while running");
         lost.push_back(id);
-      } else if (now_ns - last_ns <= kSilentNs) {
+      } else if (!silence_.Silent(last_ns, now_ns)) {
         silent_.erase(id);
       }
     }
@@ -560,7 +567,7 @@ class TrialRun {
       subject_[r.robot_id] = r.mocap_subject;
       writer_->WriteHandover(r.robot_id, now - start_ns_, now, "SIM", r.mocap_subject, reason, plan.details[i]);
       silent_.erase(r.robot_id);
-      standin_grace_ns_[r.robot_id] = now + 10'000'000'000;
+      standin_grace_ns_[r.robot_id] = common::MonotonicNowNs() + 10'000'000'000;
     }
   }
 
@@ -721,7 +728,8 @@ class TrialRun {
   std::string sim_exit_;            // how sim_agents ended, if it died during the trial (and was not replaced)
   std::map<std::string, std::string> subject_;  // robot id -> the mocap subject its truth is under now
   std::set<std::string> dealt_with_;  // agents lost and dealt with (a second detection of the loss is ignored)
-  std::map<std::string, int64_t> standin_grace_ns_;  // recorder clock until which a stand-in may still be silent
+  std::map<std::string, int64_t> standin_grace_ns_;  // monotonic clock until which a stand-in may still be silent
+  SilenceWatch silence_{2'000'000'000, 1'000'000'000};  // 2 s silent is lost; a 1 s gap between rounds is a pause
   uint32_t handovers_ = 0;
   bool abort_lost_ = false;         // a robot was lost and on_robot_lost is abort
   std::string stop_reason_ = "error";
