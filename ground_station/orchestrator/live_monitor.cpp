@@ -35,33 +35,10 @@ void LiveMonitor::OnTelemetry(const wire::Telemetry& telemetry, int64_t recv_ns)
   trial_time_ns_ = std::max(trial_time_ns_, telemetry.t_ns);
 }
 
-double LiveMonitor::coverage() const {
+LiveState LiveMonitor::state() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return grid_->coverage();
-}
-
-std::optional<double> LiveMonitor::t95_s() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return grid_->t_target_s();
-}
-
-double LiveMonitor::trial_time_s() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return static_cast<double>(trial_time_ns_) * 1e-9;
-}
-
-std::map<std::string, uint64_t> LiveMonitor::telemetry_counts() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return telemetry_counts_;
-}
-
-}  // namespace swarm::orchestrator
-
-namespace swarm::orchestrator {
-
-std::map<std::string, int64_t> LiveMonitor::last_telemetry_arrival_ns() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return last_telemetry_arrival_ns_;
+  return {grid_->coverage(), grid_->t_target_s(), static_cast<double>(trial_time_ns_) * 1e-9, telemetry_counts_,
+          last_telemetry_arrival_ns_};
 }
 
 }  // namespace swarm::orchestrator

@@ -21,6 +21,17 @@
 
 namespace swarm::orchestrator {
 
+// What the monitor knows at one instant, read under one lock.
+struct LiveState {
+  double coverage = 0.0;         // C(t) of the coverable area, [0, 1]
+  std::optional<double> t95_s;   // trial time the coverage target was reached
+  double trial_time_s = 0.0;     // largest trial time seen, s since START (0 before any sample)
+  std::map<std::string, uint64_t> telemetry_counts;  // current trial's telemetry samples, per robot
+  // When each robot's last telemetry sample arrived, CLOCK_MONOTONIC ns (for
+  // the silence watch: a wall clock step must not make robots look silent).
+  std::map<std::string, int64_t> last_telemetry_arrival_ns;
+};
+
 class LiveMonitor {
  public:
   // `subject_to_robot`: the trial's mocap subjects (others are ignored).
@@ -33,15 +44,7 @@ class LiveMonitor {
   void OnTruth(const wire::MocapPose& truth_W, int64_t recv_ns);  // mocap (world) frame
   void OnTelemetry(const wire::Telemetry& telemetry, int64_t recv_ns);
 
-  double coverage() const;
-  std::optional<double> t95_s() const;
-  // Largest trial time seen (s since START), 0 before any sample.
-  double trial_time_s() const;
-  // Telemetry samples of the current trial seen, per robot.
-  std::map<std::string, uint64_t> telemetry_counts() const;
-  // When each robot's last telemetry sample arrived, CLOCK_MONOTONIC ns (for
-  // the silence watch: a wall clock step must not make robots look silent).
-  std::map<std::string, int64_t> last_telemetry_arrival_ns() const;
+  LiveState state() const;
 
  private:
   mutable std::mutex mutex_;

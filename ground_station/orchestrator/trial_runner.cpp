@@ -352,9 +352,10 @@ class TrialRun {
     auto last_progress = Clock::now();
     while (reason.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      const double t_s = live_->trial_time_s();
-      const double c = live_->coverage();
-      OnLost(DetectLostAgents());
+      const LiveState live = live_->state();
+      const double t_s = live.trial_time_s;
+      const double c = live.coverage;
+      OnLost(DetectLostAgents(live));
       HandleDeadSims();
       reason = StopReason(t_s, c, guard_s);
       if (Clock::now() - last_coverage_row >= std::chrono::seconds(1) || !reason.empty()) {
@@ -366,8 +367,9 @@ class TrialRun {
         last_progress = Clock::now();
       }
     }
+    const LiveState live = live_->state();
     spdlog::info("trial {} ending: {} (t = {:.1f} s, live coverage {:.1f} %)", result_.trial_id, reason,
-                 live_->trial_time_s(), 100.0 * live_->coverage());
+                 live.trial_time_s, 100.0 * live.coverage);
     EndWith(reason, true);
   }
 
@@ -438,7 +440,7 @@ class TrialRun {
   // Liveliness losses reported by the recorder, and running robots whose
   // telemetry stopped: both are logged as AGENT_LOST. Returns the robots
   // lost since the last call.
-  std::vector<std::string> DetectLostAgents() {
+  std::vector<std::string> DetectLostAgents(const LiveState& live) {
     std::vector<std::string> lost;
     {
       std::lock_guard<std::mutex> lock(lost_mutex_);
@@ -454,7 +456,7 @@ class TrialRun {
                    "the robots' silence is timed from now",
                    static_cast<double>(paused_ns) * 1e-9);
     }
-    for (const auto& [id, last_ns] : live_->last_telemetry_arrival_ns()) {
+    for (const auto& [id, last_ns] : live.last_telemetry_arrival_ns) {
       // A stand-in on its way: silent until its process has joined.
       if (const auto g = standin_grace_ns_.find(id); g != standin_grace_ns_.end() && now_ns < g->second) continue;
       const auto a = directory_.Find(id);
