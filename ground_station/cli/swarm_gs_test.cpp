@@ -355,7 +355,7 @@ TEST(SwarmGs, RecordResumeContinuesTheKilledRecordingsTrial) {
   const auto t = reader.Trial();
   ASSERT_TRUE(t);
   EXPECT_EQ(t->trial_id, "k-3");
-  EXPECT_EQ(t->stop_reason, "finished");
+  EXPECT_EQ(t->stop_reason, "finished") << out;
   EXPECT_TRUE(t->start_ns);
   EXPECT_EQ(RepeatedEvents(log_path), 0);
   EXPECT_EQ(EventsOfKind(log_path, "TRIAL_START"), 1);
